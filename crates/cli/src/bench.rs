@@ -17,7 +17,10 @@ pub fn run(sizes: &[usize], steps: u64) -> Result<()> {
         for threads in [1, 2].into_iter().filter(|&t| t <= max_threads.max(2)) {
             let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
             let (count, wall) = pool.install(|| -> Result<(usize, f64)> {
-                let mut sim = Scenario::parse(&text, "sedov.toml").map_err(|e| anyhow!("{e}"))?.build().map_err(|e| anyhow!("{e}"))?;
+                let mut sim = Scenario::parse(&text, "sedov.toml")
+                    .map_err(|e| anyhow!("{e}"))?
+                    .build()
+                    .map_err(|e| anyhow!("{e}"))?;
                 for _ in 0..2 {
                     sim.step(1.0).map_err(|e| anyhow!("{e}"))?;
                 }

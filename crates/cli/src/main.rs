@@ -130,7 +130,14 @@ fn run_scenario(file: Option<&Path>, out: &Path, verbosity: Verbosity) -> Result
     let sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
     let dir = run::new_run_dir(out, &plan.name)?;
     if verbosity != Verbosity::Quiet {
-        eprintln!("hefp {}: scenario `{}`, {} particles, {} threads -> {}", env!("CARGO_PKG_VERSION"), plan.name, sim.particles.len(), rayon::current_num_threads(), dir.display());
+        eprintln!(
+            "hefp {}: scenario `{}`, {} particles, {} threads -> {}",
+            env!("CARGO_PKG_VERSION"),
+            plan.name,
+            sim.particles.len(),
+            rayon::current_num_threads(),
+            dir.display()
+        );
     }
     finish(run::run(Start::Fresh(sim), &plan, &dir, verbosity)?, verbosity)
 }
@@ -140,7 +147,14 @@ fn restart(dir: &Path, verbosity: Verbosity) -> Result<()> {
     let plan = RunPlan::from_scenario(&scenario);
     let state = run::load_checkpoint(dir)?;
     if verbosity != Verbosity::Quiet {
-        eprintln!("hefp {}: resuming `{}` at t = {:e} s (step {}) in {}", env!("CARGO_PKG_VERSION"), plan.name, state.sim.time, state.sim.step, dir.display());
+        eprintln!(
+            "hefp {}: resuming `{}` at t = {:e} s (step {}) in {}",
+            env!("CARGO_PKG_VERSION"),
+            plan.name,
+            state.sim.time,
+            state.sim.step,
+            dir.display()
+        );
     }
     finish(run::run(Start::Resume(state), &plan, dir, verbosity)?, verbosity)
 }
@@ -148,8 +162,17 @@ fn restart(dir: &Path, verbosity: Verbosity) -> Result<()> {
 fn finish(summary: run::RunSummary, verbosity: Verbosity) -> Result<()> {
     if verbosity != Verbosity::Quiet {
         match summary.ending {
-            run::Ending::Finished => eprintln!("done: {} steps in {:.1} s; outputs, pictures and diagnostics in {}", summary.steps, summary.wall_seconds, summary.dir.display()),
-            run::Ending::Interrupted => eprintln!("interrupted at step {}: checkpoint written; resume with `hefp run --restart {}`", summary.steps, summary.dir.display()),
+            run::Ending::Finished => eprintln!(
+                "done: {} steps in {:.1} s; outputs, pictures and diagnostics in {}",
+                summary.steps,
+                summary.wall_seconds,
+                summary.dir.display()
+            ),
+            run::Ending::Interrupted => eprintln!(
+                "interrupted at step {}: checkpoint written; resume with `hefp run --restart {}`",
+                summary.steps,
+                summary.dir.display()
+            ),
         }
     }
     Ok(())

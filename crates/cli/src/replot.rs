@@ -10,7 +10,8 @@ use vtkio::model::{Attribute, DataSet, Piece};
 /// (time, file) of every output listed in `RUN/output.pvd`.
 pub fn series(dir: &Path) -> Result<Vec<(f64, PathBuf)>> {
     let pvd = dir.join("output.pvd");
-    let text = std::fs::read_to_string(&pvd).with_context(|| format!("{} is not a run directory (no output.pvd)", dir.display()))?;
+    let text = std::fs::read_to_string(&pvd)
+        .with_context(|| format!("{} is not a run directory (no output.pvd)", dir.display()))?;
     let attr = |line: &str, key: &str| -> Option<String> {
         let start = line.find(&format!("{key}=\""))? + key.len() + 2;
         Some(line[start..].split('"').next()?.to_string())
@@ -36,7 +37,9 @@ struct Loaded {
 fn load_vtp(path: &Path) -> Result<Loaded> {
     let vtk = vtkio::Vtk::import(path).map_err(|e| anyhow!("reading {}: {e}", path.display()))?;
     let DataSet::PolyData { pieces, .. } = vtk.data else { bail!("{} holds no particles", path.display()) };
-    let Some(Piece::Inline(piece)) = pieces.into_iter().next() else { bail!("{} holds no inline piece", path.display()) };
+    let Some(Piece::Inline(piece)) = pieces.into_iter().next() else {
+        bail!("{} holds no inline piece", path.display())
+    };
     let pts = piece.points.into_vec::<f64>().ok_or_else(|| anyhow!("{}: points are not Float64", path.display()))?;
     let (x, y) = (pts.iter().step_by(3).copied().collect(), pts.iter().skip(1).step_by(3).copied().collect());
     let mut radius = Vec::new();
@@ -95,14 +98,20 @@ pub fn animate(dir: &Path, field: &str) -> Result<Vec<PathBuf>> {
     let mut frames: Vec<PathBuf> = std::fs::read_dir(&pics)
         .with_context(|| format!("{} has no pictures/", dir.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.file_name().is_some_and(|n| {
-            let n = n.to_string_lossy();
-            n.starts_with(&format!("{field}_")) && n[field.len() + 1..].trim_end_matches(".png").chars().all(|c| c.is_ascii_digit())
-        }))
+        .filter(|p| {
+            p.file_name().is_some_and(|n| {
+                let n = n.to_string_lossy();
+                n.starts_with(&format!("{field}_"))
+                    && n[field.len() + 1..].trim_end_matches(".png").chars().all(|c| c.is_ascii_digit())
+            })
+        })
         .collect();
     frames.sort();
     if frames.is_empty() {
-        bail!("no pictures of `{field}` in {}: list it under [output] pictures, or draw frames with `hefp plot`", pics.display());
+        bail!(
+            "no pictures of `{field}` in {}: list it under [output] pictures, or draw frames with `hefp plot`",
+            pics.display()
+        );
     }
     let gif = dir.join(format!("{field}.gif"));
     animate::gif(&frames, &gif, 400).map_err(|e| anyhow!("{e}"))?;

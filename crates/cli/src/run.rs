@@ -25,9 +25,9 @@ use hefp_core::diagnostics::Totals;
 use hefp_core::Simulation;
 use hefp_output::{atomic, lineplot, picture, vtk};
 use indicatif::{ProgressBar, ProgressStyle};
+use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::io::IsTerminal;
-use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Instant, SystemTime};
@@ -73,7 +73,8 @@ pub const CHECKPOINT: &str = "checkpoint.bin";
 pub fn load_checkpoint(dir: &Path) -> Result<RunState> {
     let path = dir.join(CHECKPOINT);
     let bytes = std::fs::read(&path).with_context(|| format!("no checkpoint to restart from: {}", path.display()))?;
-    ciborium::from_reader(bytes.as_slice()).with_context(|| format!("{} is not a hefp checkpoint of this version", path.display()))
+    ciborium::from_reader(bytes.as_slice())
+        .with_context(|| format!("{} is not a hefp checkpoint of this version", path.display()))
 }
 
 fn write_checkpoint(dir: &Path, state: &RunState) -> Result<()> {
@@ -205,7 +206,12 @@ impl RunPlan {
                 .output
                 .pictures
                 .iter()
-                .map(|p| PictureSpec { field: p.field.clone(), log: p.log, colormap: p.colormap.clone(), range: p.range })
+                .map(|p| PictureSpec {
+                    field: p.field.clone(),
+                    log: p.log,
+                    colormap: p.colormap.clone(),
+                    range: p.range,
+                })
                 .collect(),
             scenario_text: s.source.clone(),
             checkpoint_every: s.output.checkpoint_every,
@@ -217,7 +223,8 @@ impl RunPlan {
 pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Result<RunSummary> {
     let started = SystemTime::now();
     let wall = Instant::now();
-    let mut w = Writer { dir, plan, series: Vec::new(), csv: CSV_HEADER.to_string(), output_seconds: 0.0, last_output: None };
+    let mut w =
+        Writer { dir, plan, series: Vec::new(), csv: CSV_HEADER.to_string(), output_seconds: 0.0, last_output: None };
     let (mut sim, mut next, initial) = match start {
         Start::Resume(state) => {
             w.series = state.series;
@@ -258,7 +265,10 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
                 let _ = vtk::write_vtp(&failure, &frames::frame(&sim, &d, &[]));
                 bar.abandon();
                 let last = w.last_output.as_ref().map_or("none".into(), |p| p.display().to_string());
-                anyhow::bail!("{e}\nthe state at the failure is in {}; the last good output is {last}", failure.display());
+                anyhow::bail!(
+                    "{e}\nthe state at the failure is in {}; the last good output is {last}",
+                    failure.display()
+                );
             }
         };
         w.record(&sim);
@@ -269,7 +279,13 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
         let due = next_checkpoint.is_some_and(|t| sim.time >= t);
         let interrupted = STOP.load(Ordering::SeqCst);
         if due || interrupted {
-            let state = RunState { sim: sim.checkpoint(), series: w.series.clone(), csv: w.csv.clone(), next_output: next, initial };
+            let state = RunState {
+                sim: sim.checkpoint(),
+                series: w.series.clone(),
+                csv: w.csv.clone(),
+                next_output: next,
+                initial,
+            };
             write_checkpoint(dir, &state)?;
             if let (Some(t), Some(dt)) = (next_checkpoint.as_mut(), plan.checkpoint_every) {
                 while *t <= sim.time {
@@ -294,7 +310,9 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
         if tty {
             bar.set_position((1000.0 * frac) as u64);
             bar.set_message(msg);
-        } else if verbosity == Verbosity::Verbose || (verbosity == Verbosity::Normal && last_log.elapsed().as_secs() >= 10) {
+        } else if verbosity == Verbosity::Verbose
+            || (verbosity == Verbosity::Normal && last_log.elapsed().as_secs() >= 10)
+        {
             eprintln!("[{:5.1}%] step {}: {msg}", 100.0 * frac, sim.step);
             last_log = Instant::now();
         }
@@ -334,12 +352,15 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
 
 /// Relative drift of total energy and mass against time, from the diagnostics CSV.
 fn conservation_plot(dir: &Path, csv: &str) -> Result<()> {
-    let rows: Vec<Vec<f64>> = csv.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap_or(f64::NAN)).collect()).collect();
+    let rows: Vec<Vec<f64>> =
+        csv.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap_or(f64::NAN)).collect()).collect();
     let (Some(first), true) = (rows.first(), rows.len() > 1) else { return Ok(()) };
     let t: Vec<f64> = rows.iter().map(|r| r[0]).collect();
     // |relative drift| on a log axis (floored at 1e-17: exact conservation shows as a
     // line at round-off rather than a flat zero).
-    let drift = |k: usize| -> Vec<f64> { rows.iter().map(|r| ((r[k] - first[k]) / first[k].abs().max(1e-300)).abs().max(1e-17)).collect() };
+    let drift = |k: usize| -> Vec<f64> {
+        rows.iter().map(|r| ((r[k] - first[k]) / first[k].abs().max(1e-300)).abs().max(1e-17)).collect()
+    };
     let (energy, mass) = (drift(10), drift(5));
     lineplot::render_lines(
         &dir.join("conservation.png"),

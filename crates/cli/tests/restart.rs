@@ -23,6 +23,9 @@ fn restart_from_a_checkpoint_gives_the_same_bits() {
     assert_eq!(a.particles, b.particles, "restarted run differs");
     assert!(again.join("output.pvd").exists() && whole.join("manifest.json").exists());
     // No temporary file is left behind by the atomic writes.
-    let leftovers = std::fs::read_dir(&whole).expect("dir").filter(|e| e.as_ref().is_ok_and(|e| e.file_name().to_string_lossy().contains("tmp"))).count();
+    let leftovers = std::fs::read_dir(&whole)
+        .expect("dir")
+        .filter(|e| e.as_ref().is_ok_and(|e| e.file_name().to_string_lossy().contains("tmp")))
+        .count();
     assert_eq!(leftovers, 0);
 }

@@ -44,12 +44,16 @@ fn every_repository_scenario_runs_ten_steps_conserving_mass() {
 fn check_names_the_line_and_field_of_a_bad_value() {
     let dir = tempfile::tempdir().expect("tempdir");
     let bad = dir.path().join("bad.toml");
-    let text = std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/gallery/blast.toml"))
-        .expect("blast.toml")
-        .replace("density = 1.225", "density = -1.225");
+    let text =
+        std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/gallery/blast.toml"))
+            .expect("blast.toml")
+            .replace("density = 1.225", "density = -1.225");
     std::fs::write(&bad, text).expect("write");
     let out = Command::new(env!("CARGO_BIN_EXE_hefp")).arg("check").arg(&bad).output().expect("runs");
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("bad.toml:") && err.contains("body[0].state.density") && err.contains("positive density"), "{err}");
+    assert!(
+        err.contains("bad.toml:") && err.contains("body[0].state.density") && err.contains("positive density"),
+        "{err}"
+    );
 }

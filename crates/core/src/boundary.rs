@@ -117,9 +117,8 @@ impl Domain {
             let coord = |j: usize| if d == 0 { x[j] } else { y[j] };
             // band_lo: how far inside the low side a point may lie and still be seen
             // through it by some particle; likewise band_hi.
-            let reach = |dist: &dyn Fn(usize) -> f64| -> f64 {
-                (0..n).map(|j| radius[j] - dist(j)).fold(0.0, f64::max)
-            };
+            let reach =
+                |dist: &dyn Fn(usize) -> f64| -> f64 { (0..n).map(|j| radius[j] - dist(j)).fold(0.0, f64::max) };
             let band_lo = reach(&|j| coord(j) - lo);
             let band_hi = reach(&|j| hi - coord(j));
             let existing = images.len();

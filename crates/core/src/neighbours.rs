@@ -241,14 +241,7 @@ impl CellGrid {
 
 /// Selects the stencils of the first `h.len()` points of (px, py) (the real particles);
 /// the remaining points are boundary images that can be neighbours but need none.
-pub fn select(
-    grid: &mut CellGrid,
-    px: &[f64],
-    py: &[f64],
-    h: &[f64],
-    rule: &SelectionRule,
-    list: &mut NeighbourList,
-) {
+pub fn select(grid: &mut CellGrid, px: &[f64], py: &[f64], h: &[f64], rule: &SelectionRule, list: &mut NeighbourList) {
     let n = h.len();
     let mut hs: Vec<f64> = h.to_vec();
     let mid = n / 2;

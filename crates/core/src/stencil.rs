@@ -226,7 +226,11 @@ mod tests {
         use crate::boundary::{Domain, Image, SideKind};
         let (x, y) = random_cloud(12, 0.05, 9);
         let (x, y): (Vec<f64>, Vec<f64>) = x.iter().zip(&y).map(|(&a, &b)| (a + 0.025, b)).unzip();
-        let dom = Domain { min: [0.0, -1.0], max: [1.0, 2.0], sides: [SideKind::Axis, SideKind::Free, SideKind::Free, SideKind::Free] };
+        let dom = Domain {
+            min: [0.0, -1.0],
+            max: [1.0, 2.0],
+            sides: [SideKind::Axis, SideKind::Free, SideKind::Free, SideKind::Free],
+        };
         let mut images: Vec<Image> = Vec::new();
         dom.build_images(&x, &y, &vec![0.15; x.len()], &mut images);
         let (mut px, mut py, mut u, mut f) = (x.clone(), y.clone(), Vec::new(), Vec::new());

@@ -21,7 +21,17 @@ fn jittered(n: usize, jitter: f64, velocity: impl Fn(f64, f64) -> (f64, f64)) ->
             let x = (i as f64 + 0.5 + jitter * rng.gen_range(-0.5..0.5)) * s;
             let y = (j as f64 + 0.5 + jitter * rng.gen_range(-0.5..0.5)) * s;
             let (vx, vy) = velocity(x, y);
-            p.push(ParticleInit { material: 0, mass: 0.0, x, y, vx, vy, rho: 1.0, e: 1.0 / ((GAMMA - 1.0) * 1.0), h: s });
+            p.push(ParticleInit {
+                material: 0,
+                mass: 0.0,
+                x,
+                y,
+                vx,
+                vy,
+                rho: 1.0,
+                e: 1.0 / ((GAMMA - 1.0) * 1.0),
+                h: s,
+            });
         }
     }
     p
@@ -48,7 +58,8 @@ fn max_deviation(sim: &Simulation, v0: (f64, f64)) -> (f64, f64) {
 #[test]
 fn gas_at_rest_in_a_walled_box_stays_at_rest_on_a_jittered_cloud() {
     let dom = Domain { min: [0.0, 0.0], max: [1.0, 1.0], sides: [SideKind::Wall; 4] };
-    let mut sim = Simulation::new(Geometry::Planar, dom, gas(), Numerics::default(), jittered(20, 0.4, |_, _| (0.0, 0.0)));
+    let mut sim =
+        Simulation::new(Geometry::Planar, dom, gas(), Numerics::default(), jittered(20, 0.4, |_, _| (0.0, 0.0)));
     run(&mut sim, 1000);
     let (dv, drho) = max_deviation(&sim, (0.0, 0.0));
     assert!(dv < 1e-10 && drho < 1e-10, "after 1000 steps: |v|/c = {dv:e}, |Δρ|/ρ = {drho:e}");
@@ -58,8 +69,13 @@ fn gas_at_rest_in_a_walled_box_stays_at_rest_on_a_jittered_cloud() {
 fn uniform_axial_flow_in_rz_stays_uniform_next_to_the_axis() {
     // Axis at r = 0, wall at r = 1, periodic in z; the flow runs along the axis.
     let v0 = (0.0, 0.5);
-    let dom = Domain { min: [0.0, 0.0], max: [1.0, 1.0], sides: [SideKind::Axis, SideKind::Wall, SideKind::Periodic, SideKind::Periodic] };
-    let mut sim = Simulation::new(Geometry::Axisymmetric, dom, gas(), Numerics::default(), jittered(20, 0.4, |_, _| v0));
+    let dom = Domain {
+        min: [0.0, 0.0],
+        max: [1.0, 1.0],
+        sides: [SideKind::Axis, SideKind::Wall, SideKind::Periodic, SideKind::Periodic],
+    };
+    let mut sim =
+        Simulation::new(Geometry::Axisymmetric, dom, gas(), Numerics::default(), jittered(20, 0.4, |_, _| v0));
     run(&mut sim, 1000);
     let (dv, drho) = max_deviation(&sim, v0);
     assert!(dv < 1e-10 && drho < 1e-10, "after 1000 steps: |Δv|/c = {dv:e}, |Δρ|/ρ = {drho:e}");
@@ -71,7 +87,8 @@ fn walled_box_conserves_mass_and_energy_to_round_off() {
     // integrator (total-energy form), mass exactly.
     let dom = Domain { min: [0.0, 0.0], max: [1.0, 1.0], sides: [SideKind::Wall; 4] };
     let tau = 2.0 * std::f64::consts::PI;
-    let wave = |x: f64, y: f64| (0.3 * (tau * y).sin() * (0.5 * tau * x).sin(), 0.2 * (0.5 * tau * y).sin() * (tau * x).cos());
+    let wave =
+        |x: f64, y: f64| (0.3 * (tau * y).sin() * (0.5 * tau * x).sin(), 0.2 * (0.5 * tau * y).sin() * (tau * x).cos());
     let mut sim = Simulation::new(Geometry::Planar, dom, gas(), Numerics::default(), jittered(24, 0.3, wave));
     let t0 = Totals::of(&sim.particles);
     run(&mut sim, 200);
@@ -89,7 +106,9 @@ fn periodic_box_conserves_momentum_to_round_off() {
     let t0 = Totals::of(&sim.particles);
     run(&mut sim, 200);
     let t1 = Totals::of(&sim.particles);
-    let scale: f64 = (0..sim.particles.len()).map(|i| sim.particles.mass[i] * sim.particles.vx[i].abs().max(sim.particles.vy[i].abs())).sum();
+    let scale: f64 = (0..sim.particles.len())
+        .map(|i| sim.particles.mass[i] * sim.particles.vx[i].abs().max(sim.particles.vy[i].abs()))
+        .sum();
     for (a, b) in [(t0.momentum_x, t1.momentum_x), (t0.momentum_y, t1.momentum_y)] {
         assert!((a - b).abs() < 1e-12 * scale, "momentum {a} -> {b}");
     }
@@ -102,7 +121,8 @@ fn same_bits_on_one_and_two_threads() {
     let go = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
         pool.install(|| {
-            let mut sim = Simulation::new(Geometry::Planar, dom.clone(), gas(), Numerics::default(), jittered(16, 0.3, wave));
+            let mut sim =
+                Simulation::new(Geometry::Planar, dom.clone(), gas(), Numerics::default(), jittered(16, 0.3, wave));
             run(&mut sim, 50);
             sim.particles
         })

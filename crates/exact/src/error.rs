@@ -43,10 +43,9 @@ impl fmt::Display for L1Error {
             Self::NonFinitePosition { index, position } => {
                 write!(f, "particle {index} has a non-finite position {position}")
             }
-            Self::InvalidWeight { index, weight } => write!(
-                f,
-                "particle {index} has weight {weight}; weights must be finite and non-negative"
-            ),
+            Self::InvalidWeight { index, weight } => {
+                write!(f, "particle {index} has weight {weight}; weights must be finite and non-negative")
+            }
             Self::EmptyInterval => write!(f, "no particle (with positive weight) in the interval"),
         }
     }
@@ -63,11 +62,7 @@ fn check_interval((a, b): (f64, f64)) -> Result<(), L1Error> {
 }
 
 /// `(b − a) · mean_{a ≤ x_i ≤ b} |f_i − exact(x_i)|` over `values = [(x_i, f_i)]`.
-pub fn l1_error(
-    values: &[(f64, f64)],
-    exact: impl Fn(f64) -> f64,
-    interval: (f64, f64),
-) -> Result<f64, L1Error> {
+pub fn l1_error(values: &[(f64, f64)], exact: impl Fn(f64) -> f64, interval: (f64, f64)) -> Result<f64, L1Error> {
     check_interval(interval)?;
     let (a, b) = interval;
     let mut sum = 0.0;
@@ -177,28 +172,16 @@ mod tests {
     #[test]
     fn bad_input_is_an_error() {
         let values = [(0.5, 1.0)];
-        assert_eq!(
-            l1_error(&values, |_| 0.0, (1.0, 0.0)),
-            Err(L1Error::InvalidInterval { a: 1.0, b: 0.0 })
-        );
-        assert_eq!(
-            l1_error(&values, |_| 0.0, (2.0, 3.0)),
-            Err(L1Error::EmptyInterval)
-        );
+        assert_eq!(l1_error(&values, |_| 0.0, (1.0, 0.0)), Err(L1Error::InvalidInterval { a: 1.0, b: 0.0 }));
+        assert_eq!(l1_error(&values, |_| 0.0, (2.0, 3.0)), Err(L1Error::EmptyInterval));
         assert!(matches!(
             l1_error(&[(f64::NAN, 1.0)], |_| 0.0, (0.0, 1.0)),
             Err(L1Error::NonFinitePosition { index: 0, .. })
         ));
         assert_eq!(
             l1_error_weighted(&[(0.5, 1.0, -1.0)], |_| 0.0, (0.0, 1.0)),
-            Err(L1Error::InvalidWeight {
-                index: 0,
-                weight: -1.0
-            })
+            Err(L1Error::InvalidWeight { index: 0, weight: -1.0 })
         );
-        assert_eq!(
-            l1_error_weighted(&[(0.5, 1.0, 0.0)], |_| 0.0, (0.0, 1.0)),
-            Err(L1Error::EmptyInterval)
-        );
+        assert_eq!(l1_error_weighted(&[(0.5, 1.0, 0.0)], |_| 0.0, (0.0, 1.0)), Err(L1Error::EmptyInterval));
     }
 }

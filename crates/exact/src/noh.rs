@@ -95,30 +95,15 @@ pub fn noh(j: u32, gamma: f64, rho0: f64, u0: f64, r: f64, t: f64) -> Result<Noh
     }
     let exponent = j as i32;
     if t == 0.0 {
-        return Ok(NohState {
-            rho: rho0,
-            u: -u0,
-            p: 0.0,
-            e: 0.0,
-        });
+        return Ok(NohState { rho: rho0, u: -u0, p: 0.0, e: 0.0 });
     }
     if r <= noh_shock_radius(gamma, u0, t) {
         let rho = rho0 * ((gamma + 1.0) / (gamma - 1.0)).powi(exponent);
         let e = 0.5 * u0 * u0;
-        Ok(NohState {
-            rho,
-            u: 0.0,
-            p: (gamma - 1.0) * rho * e,
-            e,
-        })
+        Ok(NohState { rho, u: 0.0, p: (gamma - 1.0) * rho * e, e })
     } else {
         let rho = rho0 * (1.0 + u0 * t / r).powi(exponent - 1);
-        Ok(NohState {
-            rho,
-            u: -u0,
-            p: 0.0,
-            e: 0.0,
-        })
+        Ok(NohState { rho, u: -u0, p: 0.0, e: 0.0 })
     }
 }
 
@@ -146,10 +131,7 @@ mod tests {
         assert!((noh_shock_radius(GAMMA, 3.0, 0.6) - 0.6).abs() < 1e-15);
         let rs = noh_shock_radius(GAMMA, 1.0, 0.6);
         assert_eq!(noh(2, GAMMA, 1.0, 1.0, rs, 0.6).unwrap().u, 0.0);
-        assert_eq!(
-            noh(2, GAMMA, 1.0, 1.0, rs * (1.0 + 1e-12), 0.6).unwrap().u,
-            -1.0
-        );
+        assert_eq!(noh(2, GAMMA, 1.0, 1.0, rs * (1.0 + 1e-12), 0.6).unwrap().u, -1.0);
     }
 
     #[test]
@@ -173,54 +155,22 @@ mod tests {
             let post = noh(j, gamma, 1.0, u0, 0.0, t).unwrap();
             let jf = f64::from(j);
             let inflow = (rs + u0 * t).powf(jf);
-            assert!(
-                (post.rho * rs.powf(jf) - inflow).abs() < 1e-12 * inflow,
-                "j = {j}"
-            );
+            assert!((post.rho * rs.powf(jf) - inflow).abs() < 1e-12 * inflow, "j = {j}");
             let r = rs * (1.0 + 1e-14);
             let pre = noh(j, gamma, 1.0, u0, r, t).unwrap();
             let flux = (r + u0 * t).powf(jf - 1.0);
-            assert!(
-                (pre.rho * r.powf(jf - 1.0) - flux).abs() < 1e-12 * flux,
-                "j = {j}"
-            );
+            assert!((pre.rho * r.powf(jf - 1.0) - flux).abs() < 1e-12 * flux, "j = {j}");
         }
     }
 
     #[test]
     fn initial_state_and_invalid_input() {
-        assert_eq!(
-            noh(3, GAMMA, 1.0, 1.0, 0.0, 0.0),
-            Ok(NohState {
-                rho: 1.0,
-                u: -1.0,
-                p: 0.0,
-                e: 0.0
-            })
-        );
-        assert_eq!(
-            noh(0, GAMMA, 1.0, 1.0, 0.1, 0.1),
-            Err(NohError::InvalidGeometry(0))
-        );
-        assert_eq!(
-            noh(3, 1.0, 1.0, 1.0, 0.1, 0.1),
-            Err(NohError::InvalidGamma(1.0))
-        );
-        assert_eq!(
-            noh(3, GAMMA, 0.0, 1.0, 0.1, 0.1),
-            Err(NohError::InvalidDensity(0.0))
-        );
-        assert_eq!(
-            noh(3, GAMMA, 1.0, -1.0, 0.1, 0.1),
-            Err(NohError::InvalidSpeed(-1.0))
-        );
-        assert_eq!(
-            noh(3, GAMMA, 1.0, 1.0, -0.1, 0.1),
-            Err(NohError::InvalidRadius(-0.1))
-        );
-        assert_eq!(
-            noh(3, GAMMA, 1.0, 1.0, 0.1, -0.1),
-            Err(NohError::InvalidTime(-0.1))
-        );
+        assert_eq!(noh(3, GAMMA, 1.0, 1.0, 0.0, 0.0), Ok(NohState { rho: 1.0, u: -1.0, p: 0.0, e: 0.0 }));
+        assert_eq!(noh(0, GAMMA, 1.0, 1.0, 0.1, 0.1), Err(NohError::InvalidGeometry(0)));
+        assert_eq!(noh(3, 1.0, 1.0, 1.0, 0.1, 0.1), Err(NohError::InvalidGamma(1.0)));
+        assert_eq!(noh(3, GAMMA, 0.0, 1.0, 0.1, 0.1), Err(NohError::InvalidDensity(0.0)));
+        assert_eq!(noh(3, GAMMA, 1.0, -1.0, 0.1, 0.1), Err(NohError::InvalidSpeed(-1.0)));
+        assert_eq!(noh(3, GAMMA, 1.0, 1.0, -0.1, 0.1), Err(NohError::InvalidRadius(-0.1)));
+        assert_eq!(noh(3, GAMMA, 1.0, 1.0, 0.1, -0.1), Err(NohError::InvalidTime(-0.1)));
     }
 }

@@ -67,10 +67,7 @@ pub enum RiemannError {
     InvalidState { side: Side, state: Primitive },
     /// The pressure positivity condition fails: `u_R − u_L` reaches the critical value
     /// `2 (a_L + a_R)/(γ − 1)` and a vacuum region forms between the rarefactions.
-    VacuumGenerated {
-        velocity_difference: f64,
-        critical: f64,
-    },
+    VacuumGenerated { velocity_difference: f64, critical: f64 },
     /// The pressure iteration did not converge (not expected for valid input).
     NoConvergence { iterations: usize },
 }
@@ -120,11 +117,8 @@ impl RiemannSolution {
             return Err(RiemannError::InvalidGamma(gamma));
         }
         for (side, state) in [(Side::Left, left), (Side::Right, right)] {
-            let valid = state.rho.is_finite()
-                && state.rho > 0.0
-                && state.p.is_finite()
-                && state.p > 0.0
-                && state.u.is_finite();
+            let valid =
+                state.rho.is_finite() && state.rho > 0.0 && state.p.is_finite() && state.p > 0.0 && state.u.is_finite();
             if !valid {
                 return Err(RiemannError::InvalidState { side, state });
             }
@@ -172,15 +166,10 @@ impl RiemannSolution {
         let a = sound_speed(rho, p, g);
         if self.p_star > p {
             let mach = ((g + 1.0) / (2.0 * g) * self.p_star / p + (g - 1.0) / (2.0 * g)).sqrt();
-            Wave::Shock {
-                speed: u - a * mach,
-            }
+            Wave::Shock { speed: u - a * mach }
         } else {
             let a_star = a * (self.p_star / p).powf((g - 1.0) / (2.0 * g));
-            Wave::Rarefaction {
-                head: u - a,
-                tail: self.u_star - a_star,
-            }
+            Wave::Rarefaction { head: u - a, tail: self.u_star - a_star }
         }
     }
 
@@ -191,15 +180,10 @@ impl RiemannSolution {
         let a = sound_speed(rho, p, g);
         if self.p_star > p {
             let mach = ((g + 1.0) / (2.0 * g) * self.p_star / p + (g - 1.0) / (2.0 * g)).sqrt();
-            Wave::Shock {
-                speed: u + a * mach,
-            }
+            Wave::Shock { speed: u + a * mach }
         } else {
             let a_star = a * (self.p_star / p).powf((g - 1.0) / (2.0 * g));
-            Wave::Rarefaction {
-                head: u + a,
-                tail: self.u_star + a_star,
-            }
+            Wave::Rarefaction { head: u + a, tail: self.u_star + a_star }
         }
     }
 
@@ -224,11 +208,7 @@ impl RiemannSolution {
     pub fn sample(&self, xi: f64) -> Primitive {
         let g = self.gamma;
         if xi <= self.u_star {
-            let star = Primitive {
-                rho: self.rho_star_left,
-                u: self.u_star,
-                p: self.p_star,
-            };
+            let star = Primitive { rho: self.rho_star_left, u: self.u_star, p: self.p_star };
             match self.left_wave() {
                 Wave::Shock { speed } if xi < speed => self.left,
                 Wave::Shock { .. } => star,
@@ -247,11 +227,7 @@ impl RiemannSolution {
                 }
             }
         } else {
-            let star = Primitive {
-                rho: self.rho_star_right,
-                u: self.u_star,
-                p: self.p_star,
-            };
+            let star = Primitive { rho: self.rho_star_right, u: self.u_star, p: self.p_star };
             match self.right_wave() {
                 Wave::Shock { speed } if xi > speed => self.right,
                 Wave::Shock { .. } => star,
@@ -304,10 +280,7 @@ fn star_pressure(left: Primitive, right: Primitive, gamma: f64) -> Result<f64, R
     // f(0+) = du − 2(a_L + a_R)/(γ − 1): unless it is negative there is no positive root.
     let critical = 2.0 * (a_left + a_right) / (gamma - 1.0);
     if du >= critical {
-        return Err(RiemannError::VacuumGenerated {
-            velocity_difference: du,
-            critical,
-        });
+        return Err(RiemannError::VacuumGenerated { velocity_difference: du, critical });
     }
     let f = |p: f64| {
         let (fl, dfl) = pressure_function(p, left, gamma);
@@ -317,9 +290,8 @@ fn star_pressure(left: Primitive, right: Primitive, gamma: f64) -> Result<f64, R
 
     // Two-rarefaction estimate (Toro section 4.3); positive because du < critical.
     let z = (gamma - 1.0) / (2.0 * gamma);
-    let guess = ((a_left + a_right - 0.5 * (gamma - 1.0) * du)
-        / (a_left / left.p.powf(z) + a_right / right.p.powf(z)))
-    .powf(1.0 / z);
+    let guess = ((a_left + a_right - 0.5 * (gamma - 1.0) * du) / (a_left / left.p.powf(z) + a_right / right.p.powf(z)))
+        .powf(1.0 / z);
 
     // Bracket [lo, hi] with f(lo) < 0 < f(hi); f(0+) < 0 was checked above.
     let mut lo = 0.0;
@@ -346,19 +318,13 @@ fn star_pressure(left: Primitive, right: Primitive, gamma: f64) -> Result<f64, R
             hi = p;
         }
         let newton = p - value / slope;
-        let next = if newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
+        let next = if newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
         if (next - p).abs() <= PRESSURE_TOLERANCE * 0.5 * (next + p) {
             return Ok(next);
         }
         p = next;
     }
-    Err(RiemannError::NoConvergence {
-        iterations: MAX_ITERATIONS,
-    })
+    Err(RiemannError::NoConvergence { iterations: MAX_ITERATIONS })
 }
 
 /// Density behind the wave facing `state`: shock adiabat or isentrope (Toro section 4.4).
@@ -384,10 +350,7 @@ mod tests {
 
     /// `a` agrees with the tabulated value `b` to within `tolerance`.
     fn assert_tabulated(a: f64, b: f64, tolerance: f64, what: &str) {
-        assert!(
-            (a - b).abs() <= tolerance,
-            "{what}: computed {a}, tabulated {b}"
-        );
+        assert!((a - b).abs() <= tolerance, "{what}: computed {a}, tabulated {b}");
     }
 
     /// Tolerance for Toro's Table 4.2: half a unit of the last printed digit or 1e-5
@@ -401,8 +364,7 @@ mod tests {
 
     #[test]
     fn sod_star_state_matches_toro_table_4_2() {
-        let s =
-            RiemannSolution::solve(state(1.0, 0.0, 1.0), state(0.125, 0.0, 0.1), GAMMA).unwrap();
+        let s = RiemannSolution::solve(state(1.0, 0.0, 1.0), state(0.125, 0.0, 0.1), GAMMA).unwrap();
         assert_tabulated(s.p_star(), 0.30313, 5e-6, "p*");
         assert_tabulated(s.u_star(), 0.92745, 5e-6, "u*");
         assert_tabulated(s.rho_star_left(), 0.42632, 5e-6, "rho*L");
@@ -427,39 +389,9 @@ mod tests {
         // (left, right, p*, half unit of p*, u*, half unit of u*, rho*L, rho*R, half unit
         // of the densities)
         let cases = [
-            (
-                state(1.0, -2.0, 0.4),
-                state(1.0, 2.0, 0.4),
-                0.00189,
-                5e-6,
-                0.0,
-                5e-6,
-                0.02185,
-                0.02185,
-                5e-6,
-            ),
-            (
-                state(1.0, 0.0, 1000.0),
-                state(1.0, 0.0, 0.01),
-                460.894,
-                5e-4,
-                19.5975,
-                5e-5,
-                0.57506,
-                5.99924,
-                5e-6,
-            ),
-            (
-                state(1.0, 0.0, 0.01),
-                state(1.0, 0.0, 100.0),
-                46.0950,
-                5e-5,
-                -6.19633,
-                5e-6,
-                5.99242,
-                0.57511,
-                5e-6,
-            ),
+            (state(1.0, -2.0, 0.4), state(1.0, 2.0, 0.4), 0.00189, 5e-6, 0.0, 5e-6, 0.02185, 0.02185, 5e-6),
+            (state(1.0, 0.0, 1000.0), state(1.0, 0.0, 0.01), 460.894, 5e-4, 19.5975, 5e-5, 0.57506, 5.99924, 5e-6),
+            (state(1.0, 0.0, 0.01), state(1.0, 0.0, 100.0), 46.0950, 5e-5, -6.19633, 5e-6, 5.99242, 0.57511, 5e-6),
             (
                 state(5.99924, 19.5975, 460.894),
                 state(5.99242, -6.19633, 46.0950),
@@ -508,29 +440,22 @@ mod tests {
         let l = state(1.0, 0.3, 2.0);
         let r = state(0.2, -0.4, 0.05);
         let s = RiemannSolution::solve(l, r, 5.0 / 3.0).unwrap();
-        let m = RiemannSolution::solve(state(0.2, 0.4, 0.05), state(1.0, -0.3, 2.0), 5.0 / 3.0)
-            .unwrap();
+        let m = RiemannSolution::solve(state(0.2, 0.4, 0.05), state(1.0, -0.3, 2.0), 5.0 / 3.0).unwrap();
         assert!((s.p_star() - m.p_star()).abs() <= 1e-12 * s.p_star());
         assert!((s.u_star() + m.u_star()).abs() <= 1e-12);
         assert!((s.rho_star_left() - m.rho_star_right()).abs() <= 1e-12);
         for xi in [-3.0, -1.0, -0.5, 0.0, 0.2, 0.9, 2.5] {
             let a = s.sample(xi);
             let b = m.sample(-xi);
-            assert!(
-                (a.rho - b.rho).abs() <= 1e-12 && (a.p - b.p).abs() <= 1e-12,
-                "xi = {xi}"
-            );
+            assert!((a.rho - b.rho).abs() <= 1e-12 && (a.p - b.p).abs() <= 1e-12, "xi = {xi}");
             assert!((a.u + b.u).abs() <= 1e-12, "xi = {xi}");
         }
     }
 
     #[test]
     fn rarefaction_fan_is_continuous_at_head_and_tail() {
-        let s =
-            RiemannSolution::solve(state(1.0, 0.0, 1.0), state(0.125, 0.0, 0.1), GAMMA).unwrap();
-        let Wave::Rarefaction { head, tail } = s.left_wave() else {
-            panic!("expected a left rarefaction")
-        };
+        let s = RiemannSolution::solve(state(1.0, 0.0, 1.0), state(0.125, 0.0, 0.1), GAMMA).unwrap();
+        let Wave::Rarefaction { head, tail } = s.left_wave() else { panic!("expected a left rarefaction") };
         let eps = 1e-9;
         for (inside, outside) in [(head + eps, head - eps), (tail - eps, tail + eps)] {
             let a = s.sample(inside);
@@ -543,13 +468,9 @@ mod tests {
     #[test]
     fn vacuum_generation_is_an_error() {
         // a = sqrt(1.4 · 0.4) ≈ 0.7483, critical du = 4 a / 0.4 ≈ 7.483 < 10.
-        let err =
-            RiemannSolution::solve(state(1.0, -5.0, 0.4), state(1.0, 5.0, 0.4), GAMMA).unwrap_err();
+        let err = RiemannSolution::solve(state(1.0, -5.0, 0.4), state(1.0, 5.0, 0.4), GAMMA).unwrap_err();
         match err {
-            RiemannError::VacuumGenerated {
-                velocity_difference,
-                critical,
-            } => {
+            RiemannError::VacuumGenerated { velocity_difference, critical } => {
                 assert_eq!(velocity_difference, 10.0);
                 assert!((critical - 10.0 * 0.56_f64.sqrt()).abs() < 1e-12);
             }
@@ -560,25 +481,16 @@ mod tests {
     #[test]
     fn invalid_input_is_an_error() {
         let good = state(1.0, 0.0, 1.0);
-        assert_eq!(
-            RiemannSolution::solve(good, good, 1.0),
-            Err(RiemannError::InvalidGamma(1.0))
-        );
+        assert_eq!(RiemannSolution::solve(good, good, 1.0), Err(RiemannError::InvalidGamma(1.0)));
         let bad = state(0.0, 0.0, 1.0);
         assert_eq!(
             RiemannSolution::solve(good, bad, GAMMA),
-            Err(RiemannError::InvalidState {
-                side: Side::Right,
-                state: bad
-            })
+            Err(RiemannError::InvalidState { side: Side::Right, state: bad })
         );
         let nan = state(1.0, f64::NAN, 1.0);
         assert!(matches!(
             RiemannSolution::solve(nan, good, GAMMA),
-            Err(RiemannError::InvalidState {
-                side: Side::Left,
-                ..
-            })
+            Err(RiemannError::InvalidState { side: Side::Left, .. })
         ));
     }
 }

@@ -77,10 +77,7 @@ impl fmt::Display for SedovError {
             Self::InvalidGeometry(j) => {
                 write!(f, "geometry index must be 1, 2 or 3, got {j}")
             }
-            Self::UnsupportedGamma(g) => write!(
-                f,
-                "the Sedov solution is implemented for 1 < gamma < 2 only, got {g}"
-            ),
+            Self::UnsupportedGamma(g) => write!(f, "the Sedov solution is implemented for 1 < gamma < 2 only, got {g}"),
             Self::InvalidDensity(rho) => {
                 write!(f, "ambient density must be positive and finite, got {rho}")
             }
@@ -127,8 +124,7 @@ impl Coefficients {
         let g = gamma;
         let a0 = 2.0 / (j + 2.0);
         let a2 = (1.0 - g) / (2.0 * (g - 1.0) + j);
-        let a1 = (j + 2.0) * g / (2.0 + j * (g - 1.0))
-            * (2.0 * j * (2.0 - g) / (g * (j + 2.0).powi(2)) - a2);
+        let a1 = (j + 2.0) * g / (2.0 + j * (g - 1.0)) * (2.0 * j * (2.0 - g) / (g * (j + 2.0).powi(2)) - a2);
         let a3 = j / (2.0 * (g - 1.0) + j);
         let a4 = (j + 2.0) * a1 / (2.0 - g);
         let a5 = -2.0 / (2.0 - g);
@@ -137,19 +133,7 @@ impl Coefficients {
         let c = (j + 2.0) * g / 2.0;
         let d = (j + 2.0) * (g + 1.0) / ((j + 2.0) * (g + 1.0) - 2.0 * (2.0 + j * (g - 1.0)));
         let e = (2.0 + j * (g - 1.0)) / 2.0;
-        Self {
-            a0,
-            a1,
-            a2,
-            a3,
-            a4,
-            a5,
-            a,
-            b,
-            c,
-            d,
-            e,
-        }
+        Self { a0, a1, a2, a3, a4, a5, a, b, c, d, e }
     }
 }
 
@@ -204,14 +188,8 @@ impl Sedov {
             return Err(SedovError::InvalidEnergy(energy));
         }
         // The similarity functions do not depend on α, which is filled in from them below.
-        let mut sedov = Self {
-            j,
-            gamma,
-            rho0,
-            energy,
-            alpha: f64::NAN,
-            coeffs: Coefficients::new(f64::from(j), gamma),
-        };
+        let mut sedov =
+            Self { j, gamma, rho0, energy, alpha: f64::NAN, coeffs: Coefficients::new(f64::from(j), gamma) };
         let c = sedov.coeffs;
         let integral = sedov.integrate_over_lambda(|pt| {
             let f = c.a * pt.v * pt.ln_lambda.exp();
@@ -246,19 +224,9 @@ impl Sedov {
     /// post-shock state. NaN arguments give a NaN state.
     pub fn state(&self, r: f64, t: f64) -> SedovState {
         if r.is_nan() || t.is_nan() {
-            return SedovState {
-                rho: f64::NAN,
-                u: f64::NAN,
-                p: f64::NAN,
-                e: f64::NAN,
-            };
+            return SedovState { rho: f64::NAN, u: f64::NAN, p: f64::NAN, e: f64::NAN };
         }
-        let ambient = SedovState {
-            rho: self.rho0,
-            u: 0.0,
-            p: 0.0,
-            e: 0.0,
-        };
+        let ambient = SedovState { rho: self.rho0, u: 0.0, p: 0.0, e: 0.0 };
         let r = r.abs();
         let r_shock = self.shock_radius(t);
         if t <= 0.0 || r > r_shock {
@@ -272,12 +240,7 @@ impl Sedov {
         let rho = rho2 * pt.ln_g.exp();
         let p = p2 * pt.ln_h.exp();
         let e = (p2 / ((g - 1.0) * rho2)).ln() + pt.ln_h - pt.ln_g;
-        SedovState {
-            rho,
-            u: pt.v * r / t,
-            p,
-            e: e.exp(),
-        }
+        SedovState { rho, u: pt.v * r / t, p, e: e.exp() }
     }
 
     /// The solution at parameter `y = ln x2 ≤ 0` (`y = −∞` is the centre).
@@ -293,15 +256,8 @@ impl Sedov {
         let ln_lambda = -c.a0 * ln_x1 - c.a2 * y - c.a1 * ln_x3;
         let dln_lambda = -c.a2 + x2 / (c.b * c.c) * (-c.a0 / v + c.a1 * c.d * c.e / x3);
         let ln_g = c.a3 * y + c.a4 * ln_x3 + c.a5 * ln_x4;
-        let ln_h =
-            c.a0 * f64::from(self.j) * ln_x1 + (c.a4 - 2.0 * c.a1) * ln_x3 + (1.0 + c.a5) * ln_x4;
-        Point {
-            v,
-            ln_lambda,
-            dln_lambda,
-            ln_g,
-            ln_h,
-        }
+        let ln_h = c.a0 * f64::from(self.j) * ln_x1 + (c.a4 - 2.0 * c.a1) * ln_x3 + (1.0 + c.a5) * ln_x4;
+        Point { v, ln_lambda, dln_lambda, ln_g, ln_h }
     }
 
     /// The parameter `y ≤ 0` with `ln λ(y) = ln_lambda` (`ln_lambda ≤ 0`). `ln λ(y)` is
@@ -334,11 +290,7 @@ impl Sedov {
                 hi = y;
             }
             let newton = y - res / pt.dln_lambda;
-            let next = if newton > lo && newton < hi {
-                newton
-            } else {
-                0.5 * (lo + hi)
-            };
+            let next = if newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
             let converged = (next - y).abs() <= 1e-15 * (1.0 + y.abs());
             y = next;
             if converged {
@@ -414,11 +366,7 @@ mod tests {
         // ∫_{−1}^{1} t^k dt = 2/(k+1) for even k, 0 for odd k, exact up to degree 2n − 1.
         for k in 0..(2 * GAUSS_NODES as i32) {
             let sum: f64 = x.iter().zip(&w).map(|(x, w)| w * x.powi(k)).sum();
-            let exact = if k % 2 == 0 {
-                2.0 / (k as f64 + 1.0)
-            } else {
-                0.0
-            };
+            let exact = if k % 2 == 0 { 2.0 / (k as f64 + 1.0) } else { 0.0 };
             assert!((sum - exact).abs() < 1e-14, "degree {k}: {sum} vs {exact}");
         }
     }
@@ -446,10 +394,7 @@ mod tests {
     /// 5e-4 level; it still pins the planar one-sided energy convention (a factor of 2).
     #[test]
     fn planar_and_cylindrical_alpha_match_kamm_timmes_standard_energies() {
-        for (j, alpha) in [
-            (1, 0.0673185 / 0.5_f64.powi(3)),
-            (2, 0.311357 / 0.75_f64.powi(4)),
-        ] {
+        for (j, alpha) in [(1, 0.0673185 / 0.5_f64.powi(3)), (2, 0.311357 / 0.75_f64.powi(4))] {
             let s = Sedov::new(j, 1.4, 1.0, 1.0).unwrap();
             let rel = (s.alpha() - alpha).abs() / alpha;
             assert!(rel < 5e-4, "j = {j}: alpha = {} vs {alpha}", s.alpha());
@@ -475,8 +420,7 @@ mod tests {
             let [u, ln_g, ln_h] = y;
             let a = u - 2.0 / (j + 2.0);
             let w = (ln_h - ln_g).exp();
-            let du = (u - u * u - 2.0 * w + w * (gamma * j * u + 2.0 * (u - 1.0)) / a)
-                / (a - w * gamma / a);
+            let du = (u - u * u - 2.0 * w + w * (gamma * j * u + 2.0 * (u - 1.0)) / a) / (a - w * gamma / a);
             let dln_g = (-j * u - du) / a;
             let dln_h = gamma * dln_g + 2.0 * (1.0 - u) / a;
             [du, dln_g, dln_h]
@@ -499,11 +443,7 @@ mod tests {
                 let mut sum = energy(0.0, y);
                 for i in 1..=steps {
                     let step = |y: [f64; 3], k: [f64; 3], f: f64| {
-                        [
-                            y[0] + f * h * k[0],
-                            y[1] + f * h * k[1],
-                            y[2] + f * h * k[2],
-                        ]
+                        [y[0] + f * h * k[0], y[1] + f * h * k[1], y[2] + f * h * k[2]]
                     };
                     let k1 = derivatives(y, jf, gamma);
                     let k2 = derivatives(step(y, k1, 0.5), jf, gamma);
@@ -525,11 +465,7 @@ mod tests {
                 let alpha_ode = sigma * sum * h.abs() / 3.0;
                 let s = Sedov::new(j, gamma, 1.0, 1.0).unwrap();
                 let rel = (s.alpha() - alpha_ode).abs() / alpha_ode;
-                assert!(
-                    rel < 1e-9,
-                    "j = {j}, gamma = {gamma}: {} vs ODE {alpha_ode}",
-                    s.alpha()
-                );
+                assert!(rel < 1e-9, "j = {j}, gamma = {gamma}: {} vs ODE {alpha_ode}", s.alpha());
             }
         }
     }
@@ -543,10 +479,7 @@ mod tests {
                 let s = Sedov::new(j, gamma, 1.0, 1.0).unwrap();
                 let mass = s.integrate_over_lambda(|pt| pt.ln_g.exp());
                 let exact = (gamma - 1.0) / ((gamma + 1.0) * f64::from(j));
-                assert!(
-                    (mass - exact).abs() < 1e-10 * exact,
-                    "j = {j}, gamma = {gamma}: {mass}"
-                );
+                assert!((mass - exact).abs() < 1e-10 * exact, "j = {j}, gamma = {gamma}: {mass}");
             }
         }
     }
@@ -567,15 +500,7 @@ mod tests {
                 assert!(rel(st.p, 2.0 * rho0 * us * us / (gamma + 1.0)) < 1e-12);
                 assert!(rel(st.e, st.p / ((gamma - 1.0) * st.rho)) < 1e-12);
                 let outside = s.state(rs * (1.0 + 1e-12), t);
-                assert_eq!(
-                    outside,
-                    SedovState {
-                        rho: rho0,
-                        u: 0.0,
-                        p: 0.0,
-                        e: 0.0
-                    }
-                );
+                assert_eq!(outside, SedovState { rho: rho0, u: 0.0, p: 0.0, e: 0.0 });
             }
         }
     }
@@ -614,10 +539,7 @@ mod tests {
                         (0.5 * st.rho * st.u * st.u + st.p / (gamma - 1.0)) * measure * dr
                     })
                     .sum();
-                assert!(
-                    (total - energy).abs() < 1e-6 * energy,
-                    "j = {j}, gamma = {gamma}: {total}"
-                );
+                assert!((total - energy).abs() < 1e-6 * energy, "j = {j}, gamma = {gamma}: {total}");
             }
         }
     }
@@ -639,14 +561,12 @@ mod tests {
                     let d_dr = |f: &dyn Fn(&SedovState, f64) -> f64| {
                         (f(&s.state(r + h, t), r + h) - f(&s.state(r - h, t), r - h)) / (2.0 * h)
                     };
-                    let d_dt = |f: &dyn Fn(&SedovState) -> f64| {
-                        (f(&s.state(r, t + h)) - f(&s.state(r, t - h))) / (2.0 * h)
-                    };
+                    let d_dt =
+                        |f: &dyn Fn(&SedovState) -> f64| (f(&s.state(r, t + h)) - f(&s.state(r, t - h))) / (2.0 * h);
                     // ∂ρ/∂t + r^−(j−1) ∂(r^(j−1) ρ u)/∂r = 0
                     let mass = d_dt(&|q| q.rho) + d_dr(&|q, x| x.powf(k) * q.rho * q.u) / r.powf(k);
                     // ∂u/∂t + u ∂u/∂r + (1/ρ) ∂p/∂r = 0
-                    let momentum =
-                        d_dt(&|q| q.u) + st.u * d_dr(&|q, _| q.u) + d_dr(&|q, _| q.p) / st.rho;
+                    let momentum = d_dt(&|q| q.u) + st.u * d_dr(&|q, _| q.u) + d_dr(&|q, _| q.p) / st.rho;
                     // ∂s/∂t + u ∂s/∂r = 0 with s = ln(p ρ^−γ)
                     let entropy = |q: &SedovState| (q.p * q.rho.powf(-gamma)).ln();
                     let adiabatic = d_dt(&entropy) + st.u * d_dr(&|q, _| entropy(q));
@@ -655,14 +575,8 @@ mod tests {
                     let scale_entropy = st.u / r;
                     let what = format!("j = {j}, gamma = {gamma}, lambda = {lambda}");
                     assert!(mass.abs() < 1e-6 * scale_mass, "{what}: mass {mass}");
-                    assert!(
-                        momentum.abs() < 1e-6 * scale_momentum,
-                        "{what}: momentum {momentum}"
-                    );
-                    assert!(
-                        adiabatic.abs() < 1e-6 * scale_entropy,
-                        "{what}: entropy {adiabatic}"
-                    );
+                    assert!(momentum.abs() < 1e-6 * scale_momentum, "{what}: momentum {momentum}");
+                    assert!(adiabatic.abs() < 1e-6 * scale_entropy, "{what}: entropy {adiabatic}");
                 }
             }
         }
@@ -684,29 +598,11 @@ mod tests {
 
     #[test]
     fn invalid_input_is_an_error() {
-        assert_eq!(
-            Sedov::new(0, 1.4, 1.0, 1.0),
-            Err(SedovError::InvalidGeometry(0))
-        );
-        assert_eq!(
-            Sedov::new(4, 1.4, 1.0, 1.0),
-            Err(SedovError::InvalidGeometry(4))
-        );
-        assert_eq!(
-            Sedov::new(3, 2.0, 1.0, 1.0),
-            Err(SedovError::UnsupportedGamma(2.0))
-        );
-        assert_eq!(
-            Sedov::new(3, 1.0, 1.0, 1.0),
-            Err(SedovError::UnsupportedGamma(1.0))
-        );
-        assert_eq!(
-            Sedov::new(3, 1.4, -1.0, 1.0),
-            Err(SedovError::InvalidDensity(-1.0))
-        );
-        assert!(matches!(
-            Sedov::new(3, 1.4, 1.0, f64::NAN),
-            Err(SedovError::InvalidEnergy(_))
-        ));
+        assert_eq!(Sedov::new(0, 1.4, 1.0, 1.0), Err(SedovError::InvalidGeometry(0)));
+        assert_eq!(Sedov::new(4, 1.4, 1.0, 1.0), Err(SedovError::InvalidGeometry(4)));
+        assert_eq!(Sedov::new(3, 2.0, 1.0, 1.0), Err(SedovError::UnsupportedGamma(2.0)));
+        assert_eq!(Sedov::new(3, 1.0, 1.0, 1.0), Err(SedovError::UnsupportedGamma(1.0)));
+        assert_eq!(Sedov::new(3, 1.4, -1.0, 1.0), Err(SedovError::InvalidDensity(-1.0)));
+        assert!(matches!(Sedov::new(3, 1.4, 1.0, f64::NAN), Err(SedovError::InvalidEnergy(_))));
     }
 }

@@ -22,11 +22,7 @@ fn compare(file: &str, j: u32) {
         for (k, (exact, reference)) in pairs.into_iter().enumerate() {
             let dev = (exact - reference).abs();
             worst[k] = worst[k].max(dev / reference.abs().max(1e-300));
-            assert!(
-                dev <= 1e-9 * reference.abs() + 1e-12,
-                "{file}, r = {}: field {k}: {exact} vs {reference}",
-                row.x
-            );
+            assert!(dev <= 1e-9 * reference.abs() + 1e-12, "{file}, r = {}: field {k}: {exact} vs {reference}", row.x);
         }
     }
     println!(

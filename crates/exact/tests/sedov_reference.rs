@@ -38,19 +38,11 @@ fn compare(file: &str, j: u32, energy: f64) {
             if reference.abs() >= 1e-3 * scale[k] {
                 let rel = (exact - reference).abs() / reference.abs();
                 worst_rel[k] = worst_rel[k].max(rel);
-                assert!(
-                    rel <= 1e-3,
-                    "{file}, r = {}: field {k}: {exact} vs {reference}",
-                    row.x
-                );
+                assert!(rel <= 1e-3, "{file}, r = {}: field {k}: {exact} vs {reference}", row.x);
             } else {
                 let abs = (exact - reference).abs() / scale[k];
                 worst_abs[k] = worst_abs[k].max(abs);
-                assert!(
-                    abs <= 1e-4,
-                    "{file}, r = {}: field {k}: {exact} vs {reference}",
-                    row.x
-                );
+                assert!(abs <= 1e-4, "{file}, r = {}: field {k}: {exact} vs {reference}", row.x);
             }
         }
         if row.x > 0.5 * r_shock && row.x < r_shock {
@@ -58,11 +50,7 @@ fn compare(file: &str, j: u32, energy: f64) {
             for (k, (exact, reference)) in outer.into_iter().enumerate() {
                 let rel = (exact - reference).abs() / reference.abs();
                 worst_outer[k] = worst_outer[k].max(rel);
-                assert!(
-                    rel <= 1e-4,
-                    "{file}, r = {}: field {k}: {exact} vs {reference}",
-                    row.x
-                );
+                assert!(rel <= 1e-4, "{file}, r = {}: field {k}: {exact} vs {reference}", row.x);
             }
         }
         compared += 1;

@@ -13,16 +13,8 @@ use hefp_exact::riemann::{Primitive, RiemannSolution, Wave};
 
 #[test]
 fn sod_profile_matches_reference() {
-    let left = Primitive {
-        rho: 1.0,
-        u: 0.0,
-        p: 1.0,
-    };
-    let right = Primitive {
-        rho: 0.125,
-        u: 0.0,
-        p: 0.1,
-    };
+    let left = Primitive { rho: 1.0, u: 0.0, p: 1.0 };
+    let right = Primitive { rho: 0.125, u: 0.0, p: 0.1 };
     let solution = RiemannSolution::solve(left, right, 1.4).unwrap();
     let (x0, t) = (0.5, 0.2);
 
@@ -39,16 +31,10 @@ fn sod_profile_matches_reference() {
     let rows = common::read_reference("sod_g1.4_t0.2.csv");
     let mut worst = [0.0_f64; 4];
     let mut compared = 0;
-    for row in rows
-        .iter()
-        .filter(|r| edges.iter().all(|e| (r.x - e).abs() > 2e-3))
-    {
+    for row in rows.iter().filter(|r| edges.iter().all(|e| (r.x - e).abs() > 2e-3)) {
         let s = solution.sample((row.x - x0) / t);
         let e = s.p / (0.4 * s.rho);
-        for (k, d) in [s.rho - row.rho, s.p - row.p, s.u - row.u, e - row.e]
-            .into_iter()
-            .enumerate()
-        {
+        for (k, d) in [s.rho - row.rho, s.p - row.p, s.u - row.u, e - row.e].into_iter().enumerate() {
             worst[k] = worst[k].max(d.abs());
         }
         compared += 1;
@@ -63,10 +49,7 @@ fn sod_profile_matches_reference() {
         worst[3]
     );
     assert!(compared > 950, "only {compared} rows compared");
-    for (k, name) in ["density", "pressure", "velocity", "energy"]
-        .iter()
-        .enumerate()
-    {
+    for (k, name) in ["density", "pressure", "velocity", "energy"].iter().enumerate() {
         assert!(worst[k] < 1e-8, "{name}: max deviation {:e}", worst[k]);
     }
 }

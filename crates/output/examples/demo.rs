@@ -29,11 +29,7 @@ fn disk(a: f64, h: f64, cx: f64, cy: f64, half: bool) -> (Vec<f64>, Vec<f64>) {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let dir = PathBuf::from(
-        std::env::args()
-            .nth(1)
-            .unwrap_or_else(|| "/tmp/hefp_output_demo".into()),
-    );
+    let dir = PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| "/tmp/hefp_output_demo".into()));
     std::fs::create_dir_all(&dir)?;
 
     // Planar: a 20 mm radius disk with a radial density, plus a 6 mm plate.
@@ -119,19 +115,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
         })
         .collect();
-    let mat: Vec<f64> = (0..n)
-        .map(|i| if i < sphere_n { 2.0 } else { 5.0 })
-        .collect();
+    let mat: Vec<f64> = (0..n).map(|i| if i < sphere_n { 2.0 } else { 5.0 }).collect();
     let axi = Frame {
         time: 3.5e-6,
         axisymmetric: true,
         x: &r,
         y: &z,
         radius: &radius,
-        fields: vec![
-            Field::scalar("rho", "kg/m^3", &rho),
-            Field::scalar("material", "", &mat),
-        ],
+        fields: vec![Field::scalar("rho", "kg/m^3", &rho), Field::scalar("material", "", &mat)],
     };
     let mut opts = PictureOptions::new("rho");
     opts.title = "Sphere on plate".into();
@@ -150,14 +141,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             sy.push((j as f64 + 0.5) * hs);
         }
     }
-    let sp: Vec<f64> = sx
-        .iter()
-        .map(|x| 2.5e9 * (-((x - 0.6) / 0.05).powi(2)).exp())
-        .collect();
-    let su: Vec<f64> = sx
-        .iter()
-        .map(|x| 400.0 * ((x - 0.6) / 0.05).tanh() * (-((x - 0.6) / 0.1).powi(2)).exp())
-        .collect();
+    let sp: Vec<f64> = sx.iter().map(|x| 2.5e9 * (-((x - 0.6) / 0.05).powi(2)).exp()).collect();
+    let su: Vec<f64> =
+        sx.iter().map(|x| 400.0 * ((x - 0.6) / 0.05).tanh() * (-((x - 0.6) / 0.1).powi(2)).exp()).collect();
     let zero = vec![0.0; sx.len()];
     let sr = vec![hs / 2.0; sx.len()];
     let strip = Frame {
@@ -183,58 +169,32 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     // A profile against an "exact" solution and a conservation history.
     let xs: Vec<f64> = (0..200).map(|i| i as f64 / 199.0).collect();
-    let exact: Vec<f64> = xs
-        .iter()
-        .map(|x| if *x < 0.5 { 1.0 } else { 0.125 })
-        .collect();
-    let sim: Vec<f64> = xs
-        .iter()
-        .map(|x| 0.5625 - 0.4375 * ((x - 0.5) / 0.02).tanh())
-        .collect();
+    let exact: Vec<f64> = xs.iter().map(|x| if *x < 0.5 { 1.0 } else { 0.125 }).collect();
+    let sim: Vec<f64> = xs.iter().map(|x| 0.5625 - 0.4375 * ((x - 0.5) / 0.02).tanh()).collect();
     render_lines(
         &dir.join("profile.png"),
         "Sod shock tube, t = 0.200 s",
         "x [m]",
         "ρ [kg/m³]",
         &[
-            Series {
-                label: "exact",
-                x: &xs,
-                y: &exact,
-                style: SeriesStyle::Line,
-            },
-            Series {
-                label: "hefp",
-                x: &xs,
-                y: &sim,
-                style: SeriesStyle::Points,
-            },
+            Series { label: "exact", x: &xs, y: &exact, style: SeriesStyle::Line },
+            Series { label: "hefp", x: &xs, y: &sim, style: SeriesStyle::Points },
         ],
         false,
     )?;
     let ts: Vec<f64> = (0..100).map(|i| i as f64 * 1e-7).collect();
-    let err: Vec<f64> = ts
-        .iter()
-        .map(|t| 1e-14 + 1e-9 * (t * 1e7).powi(2))
-        .collect();
+    let err: Vec<f64> = ts.iter().map(|t| 1e-14 + 1e-9 * (t * 1e7).powi(2)).collect();
     render_lines(
         &dir.join("energy.png"),
         "Energy conservation",
         "t [s]",
         "|ΔE/E₀|",
-        &[Series {
-            label: "",
-            x: &ts,
-            y: &err,
-            style: SeriesStyle::Line,
-        }],
+        &[Series { label: "", x: &ts, y: &err, style: SeriesStyle::Line }],
         true,
     )?;
 
-    let frames: Vec<PathBuf> = ["planar_rho.png", "planar_p_log.png", "planar_material.png"]
-        .iter()
-        .map(|f| dir.join(f))
-        .collect();
+    let frames: Vec<PathBuf> =
+        ["planar_rho.png", "planar_p_log.png", "planar_material.png"].iter().map(|f| dir.join(f)).collect();
     animate::gif(&frames, &dir.join("planar.gif"), 500)?;
     vtk::write_pvd(&dir.join("run.pvd"), &[(12.0e-6, "planar.vtp".to_string())])?;
     println!("wrote pictures to {}", Path::new(&dir).display());

@@ -19,9 +19,7 @@ const QUANTISER_SPEED: i32 = 10;
 /// hundredths of a second). All pictures must have the same size.
 pub fn gif(frames: &[PathBuf], out: &Path, delay_ms: u16) -> Result<(), PictureError> {
     if frames.is_empty() {
-        return Err(PictureError::Invalid(
-            "an animation needs at least one frame".to_string(),
-        ));
+        return Err(PictureError::Invalid("an animation needs at least one frame".to_string()));
     }
     let mut encoded = Vec::new();
     {

@@ -76,23 +76,13 @@ pub(crate) struct Text {
 impl Text {
     /// Horizontal black text with its baseline at `y`.
     pub fn new(text: impl Into<String>, size: f64, x: f64, y: f64, align: Align) -> Self {
-        Text {
-            text: text.into(),
-            size,
-            x,
-            y,
-            align,
-            vertical: false,
-        }
+        Text { text: text.into(), size, x, y, align, vertical: false }
     }
 
     /// Black text reading bottom to top, centred on `y`, with its baseline
     /// at `x` (so the letters extend to the left of `x`).
     pub fn vertical(text: impl Into<String>, size: f64, x: f64, y: f64) -> Self {
-        Text {
-            vertical: true,
-            ..Text::new(text, size, x, y, Align::Center)
-        }
+        Text { vertical: true, ..Text::new(text, size, x, y, Align::Center) }
     }
 }
 
@@ -118,18 +108,9 @@ impl Canvas {
             }
         }
         ensure_font()?;
-        let k = if u64::from(width) * u64::from(height) <= 6_000_000 {
-            2
-        } else {
-            1
-        };
+        let k = if u64::from(width) * u64::from(height) <= 6_000_000 { 2 } else { 1 };
         let len = (width * k) as usize * (height * k) as usize * 3;
-        Ok(Canvas {
-            width,
-            height,
-            k,
-            buf: vec![255; len],
-        })
+        Ok(Canvas { width, height, k, buf: vec![255; len] })
     }
 
     /// The supersampling factor.
@@ -185,9 +166,8 @@ impl Canvas {
     pub fn text_width(&self, text: &str, size: f64) -> Result<f64, PictureError> {
         let k = f64::from(self.k);
         let font = (FONT_FAMILY, size * k).into_font();
-        let (w, _) = font
-            .box_size(text)
-            .map_err(|e| PictureError::Drawing(format!("measuring text {text:?}: {e:?}")))?;
+        let (w, _) =
+            font.box_size(text).map_err(|e| PictureError::Drawing(format!("measuring text {text:?}: {e:?}")))?;
         Ok(f64::from(w) / k)
     }
 
@@ -197,9 +177,7 @@ impl Canvas {
         texts: impl IntoIterator<Item = &'a String>,
         size: f64,
     ) -> Result<f64, PictureError> {
-        texts
-            .into_iter()
-            .try_fold(0.0f64, |m, t| Ok(m.max(self.text_width(t, size)?)))
+        texts.into_iter().try_fold(0.0f64, |m, t| Ok(m.max(self.text_width(t, size)?)))
     }
 
     /// Runs plotters drawing code on the supersampled buffer. Coordinates
@@ -213,8 +191,7 @@ impl Canvas {
             .map_err(|e| PictureError::Drawing(e.to_string()))?
             .into_drawing_area();
         draw(&root).map_err(PictureError::Drawing)?;
-        root.present()
-            .map_err(|e| PictureError::Drawing(e.to_string()))
+        root.present().map_err(|e| PictureError::Drawing(e.to_string()))
     }
 
     /// Draws text items, in black.
@@ -239,14 +216,11 @@ impl Canvas {
                         Align::Center => HPos::Center,
                         Align::Right => HPos::Right,
                     };
-                    let style = TextStyle::from(font)
-                        .color(&color)
-                        .pos(Pos::new(h, VPos::Top));
+                    let style = TextStyle::from(font).color(&color).pos(Pos::new(h, VPos::Top));
                     (style, (t.x * k, t.y * k - BASELINE_OFFSET * size))
                 };
                 let pos = (pos.0.round() as i32, pos.1.round() as i32);
-                root.draw_text(&t.text, &style, pos)
-                    .map_err(|e| format!("drawing text {:?}: {e}", t.text))?;
+                root.draw_text(&t.text, &style, pos).map_err(|e| format!("drawing text {:?}: {e}", t.text))?;
             }
             Ok(())
         })
@@ -256,12 +230,7 @@ impl Canvas {
     pub fn into_png(self) -> Result<Vec<u8>, PictureError> {
         let rgb = self.downsample();
         let mut png = Vec::new();
-        PngEncoder::new(Cursor::new(&mut png)).write_image(
-            &rgb,
-            self.width,
-            self.height,
-            ExtendedColorType::Rgb8,
-        )?;
+        PngEncoder::new(Cursor::new(&mut png)).write_image(&rgb, self.width, self.height, ExtendedColorType::Rgb8)?;
         Ok(png)
     }
 

@@ -58,20 +58,12 @@ pub struct Field<'a> {
 impl<'a> Field<'a> {
     /// A scalar field.
     pub fn scalar(name: &'a str, unit: &'a str, values: &'a [f64]) -> Self {
-        Field {
-            name,
-            unit,
-            data: FieldData::Scalar(values),
-        }
+        Field { name, unit, data: FieldData::Scalar(values) }
     }
 
     /// A two-component vector field.
     pub fn vector(name: &'a str, unit: &'a str, x: &'a [f64], y: &'a [f64]) -> Self {
-        Field {
-            name,
-            unit,
-            data: FieldData::Vector(x, y),
-        }
+        Field { name, unit, data: FieldData::Vector(x, y) }
     }
 
     /// The label used for this field in files: `"name [unit]"`, or just
@@ -144,11 +136,7 @@ impl Frame<'_> {
             if len == n {
                 Ok(())
             } else {
-                Err(FrameError::LengthMismatch {
-                    what: what.to_string(),
-                    len,
-                    expected: n,
-                })
+                Err(FrameError::LengthMismatch { what: what.to_string(), len, expected: n })
             }
         };
         check("y", self.y.len())?;
@@ -164,14 +152,8 @@ impl Frame<'_> {
             match field.data {
                 FieldData::Scalar(v) => check(&format!("field {:?}", field.name), v.len())?,
                 FieldData::Vector(a, b) => {
-                    check(
-                        &format!("field {:?} (first component)", field.name),
-                        a.len(),
-                    )?;
-                    check(
-                        &format!("field {:?} (second component)", field.name),
-                        b.len(),
-                    )?;
+                    check(&format!("field {:?} (first component)", field.name), a.len())?;
+                    check(&format!("field {:?} (second component)", field.name), b.len())?;
                 }
             }
         }

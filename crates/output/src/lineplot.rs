@@ -117,9 +117,7 @@ impl Axis {
 /// Data range of the usable points, padded by 4 % (in log space for a log
 /// axis) and widened when degenerate.
 fn axis_for(values: impl Iterator<Item = f64>, log: bool) -> Option<Axis> {
-    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-        (lo.min(v), hi.max(v))
-    });
+    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
     if lo > hi {
         return None;
     }
@@ -127,11 +125,7 @@ fn axis_for(values: impl Iterator<Item = f64>, log: bool) -> Option<Axis> {
         let (a, b) = (lo.log10(), hi.log10());
         let (a, b) = if a == b { (a - 0.5, b + 0.5) } else { (a, b) };
         let pad = 0.04 * (b - a);
-        Axis {
-            lo: 10f64.powf(a - pad),
-            hi: 10f64.powf(b + pad),
-            log,
-        }
+        Axis { lo: 10f64.powf(a - pad), hi: 10f64.powf(b + pad), log }
     } else {
         let (a, b) = if lo == hi {
             let d = if lo == 0.0 { 1.0 } else { lo.abs() * 0.05 };
@@ -140,23 +134,13 @@ fn axis_for(values: impl Iterator<Item = f64>, log: bool) -> Option<Axis> {
             (lo, hi)
         };
         let pad = 0.04 * (b - a);
-        Axis {
-            lo: a - pad,
-            hi: b + pad,
-            log,
-        }
+        Axis { lo: a - pad, hi: b + pad, log }
     };
     let valid = axis.lo.is_finite() && axis.hi.is_finite() && axis.lo < axis.hi;
     (valid && (!log || axis.lo > 0.0)).then_some(axis)
 }
 
-fn render(
-    title: &str,
-    x_label: &str,
-    y_label: &str,
-    series: &[Series],
-    log_y: bool,
-) -> Result<Vec<u8>, PictureError> {
+fn render(title: &str, x_label: &str, y_label: &str, series: &[Series], log_y: bool) -> Result<Vec<u8>, PictureError> {
     if series.is_empty() {
         return Err(PictureError::Invalid("no series to plot".to_string()));
     }
@@ -171,12 +155,7 @@ fn render(
         }
     }
     let usable = |x: f64, y: f64| x.is_finite() && y.is_finite() && (!log_y || y > 0.0);
-    let points = || {
-        series
-            .iter()
-            .flat_map(|s| s.x.iter().zip(s.y))
-            .filter(|(x, y)| usable(**x, **y))
-    };
+    let points = || series.iter().flat_map(|s| s.x.iter().zip(s.y)).filter(|(x, y)| usable(**x, **y));
     let no_data = || PictureError::Invalid("no series has a plottable point".to_string());
     let x_axis = axis_for(points().map(|(x, _)| *x), false).ok_or_else(no_data)?;
     let y_axis = axis_for(points().map(|(_, y)| *y), log_y).ok_or_else(no_data)?;
@@ -220,13 +199,7 @@ fn render(
         canvas.fill_rect(x - 0.5, top, x + 0.5, bottom, grid);
         canvas.fill_rect(x - half, bottom, x + half, bottom + m.tick_len, black);
         let baseline = bottom + m.tick_len + m.pad + CAP_HEIGHT * m.fs_tick;
-        texts.push(Text::new(
-            label.clone(),
-            m.fs_tick,
-            x,
-            baseline,
-            Align::Center,
-        ));
+        texts.push(Text::new(label.clone(), m.fs_tick, x, baseline, Align::Center));
     }
     for (v, label) in y_ticks.values.iter().zip(&y_ticks.labels) {
         let y = py(*v);
@@ -236,37 +209,14 @@ fn render(
         canvas.fill_rect(left, y - 0.5, right, y + 0.5, grid);
         canvas.fill_rect(left - m.tick_len, y - half, left, y + half, black);
         let baseline = y + CAP_HEIGHT * m.fs_tick / 2.0;
-        texts.push(Text::new(
-            label.clone(),
-            m.fs_tick,
-            left - m.tick_len - m.pad,
-            baseline,
-            Align::Right,
-        ));
+        texts.push(Text::new(label.clone(), m.fs_tick, left - m.tick_len - m.pad, baseline, Align::Right));
     }
     if let Some(mult) = &x_ticks.multiplier {
-        let baseline = bottom
-            + m.tick_len
-            + m.pad
-            + CAP_HEIGHT * m.fs_tick
-            + 1.5 * m.pad
-            + CAP_HEIGHT * m.fs_label;
-        texts.push(Text::new(
-            mult.clone(),
-            m.fs_tick,
-            right,
-            baseline,
-            Align::Right,
-        ));
+        let baseline = bottom + m.tick_len + m.pad + CAP_HEIGHT * m.fs_tick + 1.5 * m.pad + CAP_HEIGHT * m.fs_label;
+        texts.push(Text::new(mult.clone(), m.fs_tick, right, baseline, Align::Right));
     }
     if let Some(mult) = &y_ticks.multiplier {
-        texts.push(Text::new(
-            mult.clone(),
-            m.fs_tick,
-            left,
-            top - m.pad,
-            Align::Left,
-        ));
+        texts.push(Text::new(mult.clone(), m.fs_tick, left, top - m.pad, Align::Left));
     }
 
     // Series, clipped to the plot area by construction of the axis ranges.
@@ -283,16 +233,11 @@ fn render(
                 SeriesStyle::Line => {
                     let style = color.stroke_width((m.series_line * k).round() as u32);
                     let mut run: Vec<(i32, i32)> = Vec::new();
-                    for (&x, &y) in
-                        s.x.iter()
-                            .zip(s.y)
-                            .chain(std::iter::once((&f64::NAN, &f64::NAN)))
-                    {
+                    for (&x, &y) in s.x.iter().zip(s.y).chain(std::iter::once((&f64::NAN, &f64::NAN))) {
                         if usable(x, y) {
                             run.push(ss(px(x), py(y)));
                         } else if !run.is_empty() {
-                            root.draw(&PathElement::new(std::mem::take(&mut run), style))
-                                .map_err(|e| e.to_string())?;
+                            root.draw(&PathElement::new(std::mem::take(&mut run), style)).map_err(|e| e.to_string())?;
                         }
                     }
                 }
@@ -300,8 +245,7 @@ fn render(
                     let r = (m.marker * k).round() as i32;
                     for (&x, &y) in s.x.iter().zip(s.y) {
                         if usable(x, y) {
-                            root.draw(&Circle::new(ss(px(x), py(y)), r, color.filled()))
-                                .map_err(|e| e.to_string())?;
+                            root.draw(&Circle::new(ss(px(x), py(y)), r, color.filled())).map_err(|e| e.to_string())?;
                         }
                     }
                 }
@@ -312,11 +256,7 @@ fn render(
     canvas.stroke_rect(left, top, right, bottom, m.line, black);
 
     // Legend in the upper right corner of the plot.
-    let entries: Vec<(usize, &Series)> = series
-        .iter()
-        .enumerate()
-        .filter(|(_, s)| !s.label.is_empty())
-        .collect();
+    let entries: Vec<(usize, &Series)> = series.iter().enumerate().filter(|(_, s)| !s.label.is_empty()).collect();
     if !entries.is_empty() {
         let labels: Vec<String> = entries.iter().map(|(_, s)| s.label.to_string()).collect();
         let text_w = canvas.max_text_width(&labels, m.fs_legend)?;
@@ -345,19 +285,12 @@ fn render(
                     canvas.with_plotters(|root| {
                         let r = (m.marker * k).round() as i32;
                         let centre = ((cx * k).round() as i32, (cy * k).round() as i32);
-                        root.draw(&Circle::new(centre, r, color_of(*i).filled()))
-                            .map_err(|e| e.to_string())
+                        root.draw(&Circle::new(centre, r, color_of(*i).filled())).map_err(|e| e.to_string())
                     })?;
                 }
             }
             let baseline = cy + CAP_HEIGHT * m.fs_legend / 2.0;
-            texts.push(Text::new(
-                label,
-                m.fs_legend,
-                sample_x + sample_w + m.pad * 1.5,
-                baseline,
-                Align::Left,
-            ));
+            texts.push(Text::new(label, m.fs_legend, sample_x + sample_w + m.pad * 1.5, baseline, Align::Left));
         }
     }
 
@@ -372,12 +305,7 @@ fn render(
         x_label,
         m.fs_label,
         (left + right) / 2.0,
-        bottom
-            + m.tick_len
-            + m.pad
-            + CAP_HEIGHT * m.fs_tick
-            + 1.5 * m.pad
-            + CAP_HEIGHT * m.fs_label,
+        bottom + m.tick_len + m.pad + CAP_HEIGHT * m.fs_tick + 1.5 * m.pad + CAP_HEIGHT * m.fs_label,
         Align::Center,
     ));
     texts.push(Text::vertical(

@@ -130,27 +130,16 @@ impl ColorScale {
     pub fn new(colormap: Colormap, range: (f64, f64), log: bool) -> Result<Self, PictureError> {
         let (lo, hi) = range;
         let log = log && !colormap.is_qualitative();
-        let ordered = if colormap.is_qualitative() {
-            lo <= hi
-        } else {
-            lo < hi
-        };
+        let ordered = if colormap.is_qualitative() { lo <= hi } else { lo < hi };
         if !(lo.is_finite() && hi.is_finite() && ordered) {
-            return Err(PictureError::Invalid(format!(
-                "colour range ({lo}, {hi}) must be finite and increasing"
-            )));
+            return Err(PictureError::Invalid(format!("colour range ({lo}, {hi}) must be finite and increasing")));
         }
         if log && lo <= 0.0 {
             return Err(PictureError::Invalid(format!(
                 "a logarithmic colour range must be positive, got ({lo}, {hi})"
             )));
         }
-        Ok(ColorScale {
-            colormap,
-            lo,
-            hi,
-            log,
-        })
+        Ok(ColorScale { colormap, lo, hi, log })
     }
 
     /// The value range.
@@ -165,8 +154,7 @@ impl ColorScale {
         if v.is_nan() {
             NAN_COLOR
         } else if self.colormap.is_qualitative() {
-            self.colormap
-                .sample(v.clamp(self.lo.round(), self.hi.round()))
+            self.colormap.sample(v.clamp(self.lo.round(), self.hi.round()))
         } else {
             self.colormap.sample(self.position(v))
         }
@@ -263,11 +251,7 @@ impl PlotGeometry {
 
 /// Renders `frame` as a PNG picture of field `opts.field` and writes it to
 /// `path` atomically. Returns where the plot area lies in the picture.
-pub fn render_png(
-    path: &Path,
-    frame: &Frame,
-    opts: &PictureOptions,
-) -> Result<PlotGeometry, PictureError> {
+pub fn render_png(path: &Path, frame: &Frame, opts: &PictureOptions) -> Result<PlotGeometry, PictureError> {
     let (png, geometry) = render(frame, opts)?;
     atomic::write(path, &png)?;
     Ok(geometry)
@@ -277,20 +261,12 @@ pub fn render_png(
 /// `value_in_unit = metres × factor`: the largest of km, m, mm, µm, nm in
 /// which the extent is at least 1 (e.g. 0.05 m → mm, 5×10⁴ m → km).
 pub fn length_unit(extent_m: f64) -> (&'static str, f64) {
-    const UNITS: [(&str, f64, f64); 5] = [
-        ("km", 1e-3, 1e3),
-        ("m", 1.0, 1.0),
-        ("mm", 1e3, 1e-3),
-        ("µm", 1e6, 1e-6),
-        ("nm", 1e9, 1e-9),
-    ];
+    const UNITS: [(&str, f64, f64); 5] =
+        [("km", 1e-3, 1e3), ("m", 1.0, 1.0), ("mm", 1e3, 1e-3), ("µm", 1e6, 1e-6), ("nm", 1e9, 1e-9)];
     if !(extent_m.is_finite() && extent_m > 0.0) {
         return ("m", 1.0);
     }
-    UNITS
-        .iter()
-        .find(|(_, _, size)| extent_m >= *size)
-        .map_or(("nm", 1e9), |&(name, factor, _)| (name, factor))
+    UNITS.iter().find(|(_, _, size)| extent_m >= *size).map_or(("nm", 1e9), |&(name, factor, _)| (name, factor))
 }
 
 /// The simulated time as "t = 12.0 µs": three significant digits in the
@@ -425,9 +401,7 @@ struct Metrics {
 
 impl Metrics {
     fn new(width: u32, height: u32) -> Self {
-        let s = (f64::from(width) / 1200.0)
-            .min(f64::from(height) / 900.0)
-            .clamp(0.35, 6.0);
+        let s = (f64::from(width) / 1200.0).min(f64::from(height) / 900.0).clamp(0.35, 6.0);
         Metrics {
             fs_tick: (21.0 * s).max(11.0),
             fs_label: (24.0 * s).max(12.5),
@@ -485,11 +459,7 @@ impl BarContent {
             return BarContent::Continuous(scale);
         }
         let (lo, hi) = (scale.lo.round(), scale.hi.round());
-        let mut ids: Vec<f64> = values
-            .iter()
-            .map(|v| v.round())
-            .filter(|v| *v >= lo && *v <= hi)
-            .collect();
+        let mut ids: Vec<f64> = values.iter().map(|v| v.round()).filter(|v| *v >= lo && *v <= hi).collect();
         ids.sort_by(f64::total_cmp);
         ids.dedup();
         if ids.is_empty() {
@@ -501,9 +471,7 @@ impl BarContent {
         }
         if ids.len() > MAX_CATEGORIES {
             let n = ids.len();
-            ids = (0..MAX_CATEGORIES)
-                .map(|i| ids[i * (n - 1) / (MAX_CATEGORIES - 1)])
-                .collect();
+            ids = (0..MAX_CATEGORIES).map(|i| ids[i * (n - 1) / (MAX_CATEGORIES - 1)]).collect();
         }
         BarContent::Categories(ids)
     }
@@ -519,17 +487,11 @@ struct BarTicks {
 fn render(frame: &Frame, opts: &PictureOptions) -> Result<(Vec<u8>, PlotGeometry), PictureError> {
     let n = frame.validate()?;
     if !(opts.disc_scale.is_finite() && opts.disc_scale > 0.0) {
-        return Err(PictureError::Invalid(format!(
-            "disc_scale {} must be positive",
-            opts.disc_scale
-        )));
+        return Err(PictureError::Invalid(format!("disc_scale {} must be positive", opts.disc_scale)));
     }
     let field = frame.field(&opts.field).ok_or_else(|| {
         let names: Vec<&str> = frame.fields.iter().map(|f| f.name).collect();
-        PictureError::Invalid(format!(
-            "the frame has no field {:?} (it has {names:?})",
-            opts.field
-        ))
+        PictureError::Invalid(format!("the frame has no field {:?} (it has {names:?})", opts.field))
     })?;
     let (values, label): (Vec<f64>, String) = match field.data {
         FieldData::Scalar(v) => (v.to_vec(), pretty_label(field.name, field.unit)),
@@ -547,15 +509,10 @@ fn render(frame: &Frame, opts: &PictureOptions) -> Result<(Vec<u8>, PlotGeometry
 
     let discs = collect_discs(frame, n, opts.disc_scale);
     if discs.is_empty() {
-        return Err(PictureError::Invalid(
-            "no particle has finite coordinates".to_string(),
-        ));
+        return Err(PictureError::Invalid("no particle has finite coordinates".to_string()));
     }
     if discs.len() >= u32::MAX as usize {
-        return Err(PictureError::Invalid(format!(
-            "{} discs are too many to draw",
-            discs.len()
-        )));
+        return Err(PictureError::Invalid(format!("{} discs are too many to draw", discs.len())));
     }
     let view = match opts.view {
         Some(v) => {
@@ -571,9 +528,7 @@ fn render(frame: &Frame, opts: &PictureOptions) -> Result<(Vec<u8>, PlotGeometry
     };
     let (dx, dy) = (view[1] - view[0], view[3] - view[2]);
     if !(dx.is_finite() && dy.is_finite() && dx > 0.0 && dy > 0.0) {
-        return Err(PictureError::Invalid(format!(
-            "the view {view:?} has no finite, positive extent"
-        )));
+        return Err(PictureError::Invalid(format!("the view {view:?} has no finite, positive extent")));
     }
 
     let mut canvas = Canvas::new(opts.width, opts.height)?;
@@ -585,11 +540,7 @@ fn render(frame: &Frame, opts: &PictureOptions) -> Result<(Vec<u8>, PlotGeometry
     draw_discs(&mut canvas, &layout, view, &discs, &colors);
     draw_color_bar(&mut canvas, &layout, &bar, &m);
 
-    let axis = if frame.axisymmetric {
-        ["r", "z"]
-    } else {
-        ["x", "y"]
-    };
+    let axis = if frame.axisymmetric { ["r", "z"] } else { ["x", "y"] };
     let title = if opts.title.is_empty() {
         time_label(frame.time)
     } else {
@@ -607,13 +558,8 @@ fn render(frame: &Frame, opts: &PictureOptions) -> Result<(Vec<u8>, PlotGeometry
     ));
     canvas.draw_texts(&texts)?;
 
-    let geometry = PlotGeometry {
-        width: opts.width,
-        height: opts.height,
-        plot: layout.plot,
-        view,
-        pixels_per_metre: layout.ppm,
-    };
+    let geometry =
+        PlotGeometry { width: opts.width, height: opts.height, plot: layout.plot, view, pixels_per_metre: layout.ppm };
     Ok((canvas.into_png()?, geometry))
 }
 
@@ -623,9 +569,7 @@ fn auto_range(values: &[f64], log: bool, qualitative: bool) -> (f64, f64) {
     let (lo, hi) = values
         .iter()
         .filter(|v| v.is_finite() && (!log || **v > 0.0))
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-            (lo.min(v), hi.max(v))
-        });
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v)));
     if lo > hi {
         return if log { (1.0, 10.0) } else { (0.0, 1.0) };
     }
@@ -649,43 +593,20 @@ fn collect_discs(frame: &Frame, n: usize, disc_scale: f64) -> Vec<Disc> {
         if !(x.is_finite() && y.is_finite()) {
             continue;
         }
-        let r = if r.is_finite() && r > 0.0 {
-            r * disc_scale
-        } else {
-            0.0
-        };
-        discs.push(Disc {
-            x,
-            y,
-            r,
-            particle: i,
-        });
+        let r = if r.is_finite() && r > 0.0 { r * disc_scale } else { 0.0 };
+        discs.push(Disc { x, y, r, particle: i });
         if frame.axisymmetric && x != 0.0 {
-            discs.push(Disc {
-                x: -x,
-                y,
-                r,
-                particle: i,
-            });
+            discs.push(Disc { x: -x, y, r, particle: i });
         }
     }
-    discs.sort_by(|a, b| {
-        a.x.total_cmp(&b.x)
-            .then(a.y.total_cmp(&b.y))
-            .then(a.particle.cmp(&b.particle))
-    });
+    discs.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)).then(a.particle.cmp(&b.particle)));
     discs
 }
 
 /// Bounding box of the discs with a margin of 4 % of each extent (at least
 /// 0.4 % of the larger one, so thin strips do not touch the frame).
 fn auto_view(discs: &[Disc]) -> [f64; 4] {
-    let mut b = [
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    ];
+    let mut b = [f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY];
     for d in discs {
         b[0] = b[0].min(d.x - d.r);
         b[1] = b[1].max(d.x + d.r);
@@ -696,11 +617,7 @@ fn auto_view(discs: &[Disc]) -> [f64; 4] {
     if !(extent > 0.0 && extent.is_finite()) {
         // A single dimensionless point: show a small square around it.
         let size = b[0].abs().max(b[2].abs());
-        extent = if size > 0.0 && size.is_finite() {
-            size * 0.1
-        } else {
-            1.0
-        };
+        extent = if size > 0.0 && size.is_finite() { size * 0.1 } else { 1.0 };
     }
     let pad_x = (0.04 * (b[1] - b[0])).max(0.004 * extent);
     let pad_y = (0.04 * (b[3] - b[2])).max(0.004 * extent);
@@ -740,8 +657,7 @@ fn layout_with(
     let (dx, dy) = (view[1] - view[0], view[3] - view[2]);
     let (unit, factor) = length_unit(dx.max(dy));
     // Below the plot: x ticks, their labels and the axis label.
-    let x_block =
-        m.tick_len + m.pad + CAP_HEIGHT * m.fs_tick + m.pad * 2.2 + m.line_height(m.fs_label);
+    let x_block = m.tick_len + m.pad + CAP_HEIGHT * m.fs_tick + m.pad * 2.2 + m.line_height(m.fs_label);
     let bar_thickness = if horizontal { 0.8 * m.bar_w } else { m.bar_w };
     let mut y_tick_w = 0.0f64;
     let mut bar_tick_w = 0.0f64;
@@ -753,12 +669,7 @@ fn layout_with(
             let below_bar = m.tick_len + m.pad + CAP_HEIGHT * m.fs_tick + m.pad * 2.2;
             (
                 m.margin + half_x_label.max(m.pad),
-                x_block
-                    + 3.0 * m.pad
-                    + bar_thickness
-                    + below_bar
-                    + m.line_height(m.fs_label)
-                    + m.margin,
+                x_block + 3.0 * m.pad + bar_thickness + below_bar + m.line_height(m.fs_label) + m.margin,
             )
         } else {
             (
@@ -802,20 +713,14 @@ fn layout_with(
         let bar_ticks = bar_ticks(bar, bar_len, horizontal, m);
 
         let new_y_w = canvas.max_text_width(&y_ticks.labels, m.fs_tick)?;
-        let new_bar_w = if horizontal {
-            0.0
-        } else {
-            canvas.max_text_width(&bar_ticks.labels, m.fs_tick)?
-        };
+        let new_bar_w = if horizontal { 0.0 } else { canvas.max_text_width(&bar_ticks.labels, m.fs_tick)? };
         let new_half = if horizontal || bar_len > ph + 1.0 {
             let last = x_ticks.labels.last().map_or("", String::as_str);
             canvas.text_width(last, m.fs_tick)? / 2.0
         } else {
             0.0
         };
-        let settled = new_y_w <= y_tick_w + 0.5
-            && new_bar_w <= bar_tick_w + 0.5
-            && new_half <= half_x_label + 0.5;
+        let settled = new_y_w <= y_tick_w + 0.5 && new_bar_w <= bar_tick_w + 0.5 && new_half <= half_x_label + 0.5;
         if settled {
             let layout = Layout {
                 plot,
@@ -836,9 +741,7 @@ fn layout_with(
         bar_tick_w = bar_tick_w.max(new_bar_w);
         half_x_label = half_x_label.max(new_half);
     }
-    Err(PictureError::Drawing(
-        "the picture layout did not settle".to_string(),
-    ))
+    Err(PictureError::Drawing("the picture layout did not settle".to_string()))
 }
 
 /// Axis ticks in display units: the same step on both axes (wide enough
@@ -908,38 +811,20 @@ fn bar_ticks(bar: &BarContent, len: f64, horizontal: bool, m: &Metrics) -> BarTi
                 .step_by(every)
                 .map(|(i, &id)| ((i as f64 + 0.5) / count as f64, ticks::compact(id)))
                 .unzip();
-            return BarTicks {
-                positions,
-                labels,
-                multiplier: None,
-            };
+            return BarTicks { positions, labels, multiplier: None };
         }
     };
     let (lo, hi) = scale.range();
     let per_tick = if horizontal { 5.5 } else { 2.8 } * m.fs_tick;
     let target = (len / per_tick).clamp(2.0, 10.0);
-    let t = if scale.log {
-        ticks::log(lo, hi, target)
-    } else {
-        ticks::linear_auto(lo, hi, target)
-    };
+    let t = if scale.log { ticks::log(lo, hi, target) } else { ticks::linear_auto(lo, hi, target) };
     let positions = t.values.iter().map(|&v| scale.position(v)).collect();
-    BarTicks {
-        positions,
-        labels: t.labels,
-        multiplier: t.multiplier,
-    }
+    BarTicks { positions, labels: t.labels, multiplier: t.multiplier }
 }
 
 /// Rasterises the discs into the plot area: every supersampled pixel takes
 /// the colour of the disc with the smallest power distance `d² − r²`.
-fn draw_discs(
-    canvas: &mut Canvas,
-    layout: &Layout,
-    view: [f64; 4],
-    discs: &[Disc],
-    colors: &[[u8; 3]],
-) {
+fn draw_discs(canvas: &mut Canvas, layout: &Layout, view: [f64; 4], discs: &[Disc], colors: &[[u8; 3]]) {
     let k = f64::from(canvas.k());
     let (ss_w, ss_h) = canvas.ss_size();
     let px0 = canvas.ss(layout.plot[0], ss_w);
@@ -998,13 +883,7 @@ fn draw_discs(
 }
 
 /// Draws the plot frame and ticks; returns the tick and axis label texts.
-fn axes(
-    canvas: &mut Canvas,
-    layout: &Layout,
-    m: &Metrics,
-    view: [f64; 4],
-    names: [&str; 2],
-) -> Vec<Text> {
+fn axes(canvas: &mut Canvas, layout: &Layout, m: &Metrics, view: [f64; 4], names: [&str; 2]) -> Vec<Text> {
     let [left, top, right, bottom] = layout.plot;
     let black = [0, 0, 0];
     let mut texts = Vec::new();
@@ -1044,12 +923,7 @@ fn axes(
         format!("{} [{}]", names[0], layout.unit),
         m.fs_label,
         (left + right) / 2.0,
-        bottom
-            + m.tick_len
-            + m.pad
-            + CAP_HEIGHT * m.fs_tick
-            + m.pad * 2.2
-            + CAP_HEIGHT * m.fs_label,
+        bottom + m.tick_len + m.pad + CAP_HEIGHT * m.fs_tick + m.pad * 2.2 + CAP_HEIGHT * m.fs_label,
         Align::Center,
     ));
     texts.push(Text::vertical(
@@ -1075,8 +949,7 @@ fn draw_color_bar(canvas: &mut Canvas, layout: &Layout, bar: &BarContent, m: &Me
             BarContent::Continuous(scale) => scale.colormap.sample(t),
             BarContent::Categories(ids) => {
                 let idx = ((t * ids.len() as f64) as usize).min(ids.len().saturating_sub(1));
-                ids.get(idx)
-                    .map_or(BACKGROUND, |&id| Colormap::Qualitative.sample(id))
+                ids.get(idx).map_or(BACKGROUND, |&id| Colormap::Qualitative.sample(id))
             }
         };
         let a = i as f64 / k;
@@ -1115,23 +988,11 @@ fn bar_texts(canvas: &mut Canvas, layout: &Layout, m: &Metrics, label: &str) -> 
         for (t, text) in ticks.positions.iter().zip(&ticks.labels) {
             let x = x0 + t * (x1 - x0);
             canvas.fill_rect(x - half, y1, x + half, y1 + m.tick_len, black);
-            texts.push(Text::new(
-                text.clone(),
-                m.fs_tick,
-                x,
-                baseline,
-                Align::Center,
-            ));
+            texts.push(Text::new(text.clone(), m.fs_tick, x, baseline, Align::Center));
         }
         if let Some(mult) = &ticks.multiplier {
             let y = (y0 + y1) / 2.0 + CAP_HEIGHT * m.fs_tick / 2.0;
-            texts.push(Text::new(
-                mult.clone(),
-                m.fs_tick,
-                x1 + m.pad,
-                y,
-                Align::Left,
-            ));
+            texts.push(Text::new(mult.clone(), m.fs_tick, x1 + m.pad, y, Align::Left));
         }
         texts.push(Text::new(
             label.to_string(),
@@ -1154,13 +1015,7 @@ fn bar_texts(canvas: &mut Canvas, layout: &Layout, m: &Metrics, label: &str) -> 
         ));
     }
     if let Some(mult) = &ticks.multiplier {
-        texts.push(Text::new(
-            mult.clone(),
-            m.fs_tick,
-            x0,
-            y0 - m.pad - DESCENT * m.fs_tick,
-            Align::Left,
-        ));
+        texts.push(Text::new(mult.clone(), m.fs_tick, x0, y0 - m.pad - DESCENT * m.fs_tick, Align::Left));
     }
     let label_x = x1 + m.tick_len + m.pad + layout.bar_tick_w + m.pad * 1.5;
     texts.push(Text::vertical(
@@ -1221,10 +1076,7 @@ mod tests {
 
     #[test]
     fn auto_ranges() {
-        assert_eq!(
-            auto_range(&[1.0, f64::NAN, 3.0, f64::INFINITY], false, false),
-            (1.0, 3.0)
-        );
+        assert_eq!(auto_range(&[1.0, f64::NAN, 3.0, f64::INFINITY], false, false), (1.0, 3.0));
         assert_eq!(auto_range(&[-1.0, 0.0, 2.0, 8.0], true, false), (2.0, 8.0));
         assert_eq!(auto_range(&[f64::NAN], false, false), (0.0, 1.0));
         assert_eq!(auto_range(&[2.0, 2.0], false, false), (1.9, 2.1));

@@ -45,11 +45,7 @@ pub(crate) fn nice_step(raw: f64) -> f64 {
 pub(crate) fn linear(lo: f64, hi: f64, step: f64) -> Ticks {
     let values = multiples(lo, hi, step);
     let (labels, multiplier) = linear_labels(&values, step);
-    Ticks {
-        values,
-        labels,
-        multiplier,
-    }
+    Ticks { values, labels, multiplier }
 }
 
 /// Ticks within `[lo, hi]` with roughly `target` intervals.
@@ -75,19 +71,12 @@ fn multiples(lo: f64, hi: f64, step: f64) -> Vec<f64> {
 /// Labels for ticks at multiples of `step`, plus an optional multiplier.
 fn linear_labels(values: &[f64], step: f64) -> (Vec<String>, Option<String>) {
     let max_abs = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let e = if max_abs > 0.0 {
-        max_abs.log10().floor() as i32
-    } else {
-        0
-    };
+    let e = if max_abs > 0.0 { max_abs.log10().floor() as i32 } else { 0 };
     let exponent = (!(-3..5).contains(&e)).then_some(e);
     let scale = exponent.map_or(1.0, |e| 10f64.powi(-e));
     let scaled_step = step * scale;
-    let decimals = if scaled_step >= 1.0 - 1e-9 {
-        0
-    } else {
-        (-(scaled_step.log10() + 1e-9).floor()).clamp(0.0, 15.0) as usize
-    };
+    let decimals =
+        if scaled_step >= 1.0 - 1e-9 { 0 } else { (-(scaled_step.log10() + 1e-9).floor()).clamp(0.0, 15.0) as usize };
     let labels = values
         .iter()
         .map(|v| {
@@ -104,11 +93,7 @@ fn linear_labels(values: &[f64], step: f64) -> (Vec<String>, Option<String>) {
 /// of them.
 pub(crate) fn log(lo: f64, hi: f64, target: f64) -> Ticks {
     if !(lo > 0.0 && hi > lo && hi.is_finite()) {
-        return Ticks {
-            values: Vec::new(),
-            labels: Vec::new(),
-            multiplier: None,
-        };
+        return Ticks { values: Vec::new(), labels: Vec::new(), multiplier: None };
     }
     let (l0, l1) = (lo.log10(), hi.log10());
     let k0 = (l0 - 1e-9).ceil() as i64;
@@ -119,10 +104,7 @@ pub(crate) fn log(lo: f64, hi: f64, target: f64) -> Ticks {
         let ks: Vec<i64> = (k0..=k1).filter(|k| (k - k0) % every == 0).collect();
         return Ticks {
             values: ks.iter().map(|&k| exact_decimal(1, k)).collect(),
-            labels: ks
-                .iter()
-                .map(|&k| format!("10{}", superscript(k as i32)))
-                .collect(),
+            labels: ks.iter().map(|&k| format!("10{}", superscript(k as i32))).collect(),
             multiplier: None,
         };
     }
@@ -137,11 +119,7 @@ pub(crate) fn log(lo: f64, hi: f64, target: f64) -> Ticks {
     }
     if values.len() >= 2 {
         let labels = values.iter().map(|&v| compact(v)).collect();
-        return Ticks {
-            values,
-            labels,
-            multiplier: None,
-        };
+        return Ticks { values, labels, multiplier: None };
     }
     linear_auto(lo, hi, target)
 }
@@ -169,9 +147,7 @@ pub(crate) fn compact(v: f64) -> String {
 
 /// `v` rounded to `digits` (≥ 1) significant digits.
 fn round_sig(v: f64, digits: usize) -> f64 {
-    format!("{:.*e}", digits.saturating_sub(1), v)
-        .parse()
-        .unwrap_or(v)
+    format!("{:.*e}", digits.saturating_sub(1), v).parse().unwrap_or(v)
 }
 
 /// Replaces ASCII hyphen-minus with the typographic minus sign U+2212.

@@ -79,9 +79,7 @@ fn vtp_bytes(frame: &Frame) -> io::Result<Vec<u8>> {
     }
     let labels: Vec<String> = frame.fields.iter().map(|f| f.label()).collect();
     if labels.iter().any(|l| l == RADIUS_ARRAY) {
-        return Err(invalid(format!(
-            "a field is labelled {RADIUS_ARRAY:?}, which is reserved for the drawing radius"
-        )));
+        return Err(invalid(format!("a field is labelled {RADIUS_ARRAY:?}, which is reserved for the drawing radius")));
     }
     let first_of = |vector: bool| {
         frame
@@ -99,14 +97,7 @@ fn vtp_bytes(frame: &Frame) -> io::Result<Vec<u8>> {
          header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n  <PolyData>\n",
     );
     xml.push_str("    <FieldData>\n");
-    data_array(
-        &mut xml,
-        "TimeValue",
-        1,
-        "Float64",
-        &f64_bytes([frame.time]),
-        Some(1),
-    )?;
+    data_array(&mut xml, "TimeValue", 1, "Float64", &f64_bytes([frame.time]), Some(1))?;
     xml.push_str("    </FieldData>\n");
     xml.push_str(&format!(
         "    <Piece NumberOfPoints=\"{n}\" NumberOfVerts=\"{n}\" NumberOfLines=\"0\" \
@@ -123,14 +114,7 @@ fn vtp_bytes(frame: &Frame) -> io::Result<Vec<u8>> {
     xml.push_str(">\n");
     for (field, label) in frame.fields.iter().zip(&labels) {
         match field.data {
-            FieldData::Scalar(v) => data_array(
-                &mut xml,
-                label,
-                1,
-                "Float64",
-                &f64_bytes(v.iter().copied()),
-                None,
-            )?,
+            FieldData::Scalar(v) => data_array(&mut xml, label, 1, "Float64", &f64_bytes(v.iter().copied()), None)?,
             FieldData::Vector(a, b) => {
                 let bytes = f64_bytes(a.iter().zip(b).flat_map(|(&a, &b)| [a, b, 0.0]));
                 data_array(&mut xml, label, 3, "Float64", &bytes, None)?
@@ -171,15 +155,8 @@ fn data_array(
     bytes: &[u8],
     tuples: Option<usize>,
 ) -> io::Result<()> {
-    let indent = if tuples.is_some() {
-        "      "
-    } else {
-        "        "
-    };
-    xml.push_str(&format!(
-        "{indent}<DataArray type=\"{ty}\" Name=\"{}\"",
-        escape(name)
-    ));
+    let indent = if tuples.is_some() { "      " } else { "        " };
+    xml.push_str(&format!("{indent}<DataArray type=\"{ty}\" Name=\"{}\"", escape(name)));
     if components != 1 {
         xml.push_str(&format!(" NumberOfComponents=\"{components}\""));
     }

@@ -5,9 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use hefp_output::lineplot::{render_lines, Series, SeriesStyle};
-use hefp_output::picture::{
-    length_unit, render_png, ColorScale, Colormap, PictureOptions, BACKGROUND, NAN_COLOR,
-};
+use hefp_output::picture::{length_unit, render_png, ColorScale, Colormap, PictureOptions, BACKGROUND, NAN_COLOR};
 use hefp_output::{animate, atomic, vtk, Field, FieldData, Frame, PictureError};
 use image::AnimationDecoder;
 use vtkio::model::{Attribute, DataSet, Piece, VertexNumbers};
@@ -34,14 +32,7 @@ fn lattice(side: usize, h: f64, x0: f64, y0: f64) -> Lattice {
 }
 
 fn frame<'a>(l: &'a Lattice, fields: Vec<Field<'a>>, axisymmetric: bool) -> Frame<'a> {
-    Frame {
-        time: 1.25e-5,
-        axisymmetric,
-        x: &l.x,
-        y: &l.y,
-        radius: &l.radius,
-        fields,
-    }
+    Frame { time: 1.25e-5, axisymmetric, x: &l.x, y: &l.y, radius: &l.radius, fields }
 }
 
 /// What a `.vtp` file holds: points, named point arrays, connectivity and
@@ -67,11 +58,7 @@ fn vtk_arrays(path: &Path) -> VtpContents {
             Attribute::Field { name, .. } => panic!("unexpected field attribute {name}"),
         })
         .collect();
-    let Some(VertexNumbers::XML {
-        connectivity,
-        offsets,
-    }) = piece.verts
-    else {
+    let Some(VertexNumbers::XML { connectivity, offsets }) = piece.verts else {
         panic!("no XML verts");
     };
     (points, arrays, connectivity, offsets)
@@ -96,11 +83,7 @@ fn vtp_round_trips_exactly_through_vtkio() {
     let uy: Vec<f64> = (0..n).map(|i| (i as f64 * 0.11).cos() / 3.0).collect();
     let f = frame(
         &l,
-        vec![
-            Field::scalar("rho", "kg/m^3", &rho),
-            Field::scalar("p", "Pa", &p),
-            Field::vector("u", "m/s", &ux, &uy),
-        ],
+        vec![Field::scalar("rho", "kg/m^3", &rho), Field::scalar("p", "Pa", &p), Field::vector("u", "m/s", &ux, &uy)],
         false,
     );
     let dir = tempfile::tempdir().unwrap();
@@ -115,12 +98,7 @@ fn vtp_round_trips_exactly_through_vtkio() {
         assert_eq!(points[3 * i + 2], 0.0);
     }
     let get = |name: &str| {
-        arrays
-            .iter()
-            .find(|(a, _)| a == name)
-            .unwrap_or_else(|| panic!("array {name:?} missing"))
-            .1
-            .clone()
+        arrays.iter().find(|(a, _)| a == name).unwrap_or_else(|| panic!("array {name:?} missing")).1.clone()
     };
     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&get("rho [kg/m^3]")), bits(&rho));
@@ -186,14 +164,7 @@ fn pvd_is_valid_xml_listing_files_and_times() {
             quick_xml::events::Event::End(_) => depth -= 1,
             quick_xml::events::Event::Empty(e) => {
                 assert_eq!(e.name().as_ref(), b"DataSet");
-                let attr = |k: &str| {
-                    e.try_get_attribute(k)
-                        .unwrap()
-                        .unwrap()
-                        .unescape_value()
-                        .unwrap()
-                        .into_owned()
-                };
+                let attr = |k: &str| e.try_get_attribute(k).unwrap().unwrap().unescape_value().unwrap().into_owned();
                 found.push((attr("timestep").parse::<f64>().unwrap(), attr("file")));
             }
             quick_xml::events::Event::Eof => break,
@@ -209,20 +180,9 @@ fn pvd_is_valid_xml_listing_files_and_times() {
 #[test]
 fn malformed_frames_are_errors_not_panics() {
     let dir = tempfile::tempdir().unwrap();
-    let empty = Frame {
-        time: 0.0,
-        axisymmetric: false,
-        x: &[],
-        y: &[],
-        radius: &[],
-        fields: vec![],
-    };
+    let empty = Frame { time: 0.0, axisymmetric: false, x: &[], y: &[], radius: &[], fields: vec![] };
     assert!(vtk::write_vtp(&dir.path().join("e.vtp"), &empty).is_err());
-    let r = render_png(
-        &dir.path().join("e.png"),
-        &empty,
-        &PictureOptions::new("rho"),
-    );
+    let r = render_png(&dir.path().join("e.png"), &empty, &PictureOptions::new("rho"));
     assert!(matches!(r, Err(PictureError::Frame(_))));
 
     let l = lattice(3, 1.0, 0.0, 0.0);
@@ -232,11 +192,7 @@ fn malformed_frames_are_errors_not_panics() {
     assert!(render_png(&dir.path().join("b.png"), &bad, &PictureOptions::new("rho")).is_err());
 
     let ok = vec![1.0; 9];
-    let dup = frame(
-        &l,
-        vec![Field::scalar("rho", "", &ok), Field::scalar("rho", "", &ok)],
-        false,
-    );
+    let dup = frame(&l, vec![Field::scalar("rho", "", &ok), Field::scalar("rho", "", &ok)], false);
     assert!(vtk::write_vtp(&dir.path().join("d.vtp"), &dup).is_err());
     let good = frame(&l, vec![Field::scalar("rho", "", &ok)], false);
     let missing = render_png(&dir.path().join("m.png"), &good, &PictureOptions::new("p"));
@@ -248,16 +204,8 @@ fn malformed_frames_are_errors_not_panics() {
     bad_range.range = Some((2.0, 1.0));
     assert!(render_png(&dir.path().join("r.png"), &good, &bad_range).is_err());
     let nan_x = [f64::NAN; 9];
-    let nowhere = Frame {
-        x: &nan_x,
-        ..good.clone()
-    };
-    assert!(render_png(
-        &dir.path().join("n.png"),
-        &nowhere,
-        &PictureOptions::new("rho")
-    )
-    .is_err());
+    let nowhere = Frame { x: &nan_x, ..good.clone() };
+    assert!(render_png(&dir.path().join("n.png"), &nowhere, &PictureOptions::new("rho")).is_err());
     // Nothing but the successful writes' absence: no stray files at all.
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
 }
@@ -290,11 +238,7 @@ fn planar_picture_has_the_colour_map_colour_at_particles() {
     let scale = ColorScale::new(Colormap::Viridis, opts.range.unwrap(), false).unwrap();
     for i in [1, 57, 199, 200, 398, 399] {
         let expected = scale.color(rho[i]);
-        assert_eq!(
-            pixel_at(&img, g.to_pixel(l.x[i], l.y[i])),
-            expected,
-            "particle {i}"
-        );
+        assert_eq!(pixel_at(&img, g.to_pixel(l.x[i], l.y[i])), expected, "particle {i}");
     }
     assert_eq!(pixel_at(&img, g.to_pixel(l.x[0], l.y[0])), NAN_COLOR);
     // A few pixels inside the plot's top-left corner there is no particle.
@@ -328,16 +272,8 @@ fn axisymmetric_picture_is_mirrored_about_the_axis() {
     let scale = ColorScale::new(Colormap::Inferno, (1e5, n as f64 * 1e5), true).unwrap();
     for i in [0, 9, 45, 99] {
         let expected = scale.color(v[i]);
-        assert_eq!(
-            pixel_at(&img, g.to_pixel(l.x[i], l.y[i])),
-            expected,
-            "r side {i}"
-        );
-        assert_eq!(
-            pixel_at(&img, g.to_pixel(-l.x[i], l.y[i])),
-            expected,
-            "mirror {i}"
-        );
+        assert_eq!(pixel_at(&img, g.to_pixel(l.x[i], l.y[i])), expected, "r side {i}");
+        assert_eq!(pixel_at(&img, g.to_pixel(-l.x[i], l.y[i])), expected, "mirror {i}");
     }
 }
 
@@ -346,17 +282,8 @@ fn material_ids_use_the_qualitative_map_and_log_floors_nonpositive() {
     let l = lattice(12, 0.5, 0.0, 0.0);
     let n = l.x.len();
     let mat: Vec<f64> = (0..n).map(|i| ((i % 12) / 3) as f64).collect();
-    let q: Vec<f64> = (0..n)
-        .map(|i| if i % 2 == 0 { -1.0 } else { 10.0 })
-        .collect();
-    let f = frame(
-        &l,
-        vec![
-            Field::scalar("material", "", &mat),
-            Field::scalar("q", "J", &q),
-        ],
-        false,
-    );
+    let q: Vec<f64> = (0..n).map(|i| if i % 2 == 0 { -1.0 } else { 10.0 }).collect();
+    let f = frame(&l, vec![Field::scalar("material", "", &mat), Field::scalar("q", "J", &q)], false);
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("mat.png");
     let mut opts = PictureOptions::new("material");
@@ -365,11 +292,7 @@ fn material_ids_use_the_qualitative_map_and_log_floors_nonpositive() {
     let img = read_rgb(&path);
     for i in [0, 4, 8, 11, 100] {
         let expected = Colormap::Qualitative.sample(mat[i]);
-        assert_eq!(
-            pixel_at(&img, g.to_pixel(l.x[i], l.y[i])),
-            expected,
-            "particle {i}"
-        );
+        assert_eq!(pixel_at(&img, g.to_pixel(l.x[i], l.y[i])), expected, "particle {i}");
     }
 
     let mut log = PictureOptions::new("q");
@@ -377,14 +300,8 @@ fn material_ids_use_the_qualitative_map_and_log_floors_nonpositive() {
     log.range = Some((1.0, 100.0));
     let g = render_png(&path, &f, &log).unwrap();
     let img = read_rgb(&path);
-    assert_eq!(
-        pixel_at(&img, g.to_pixel(l.x[0], l.y[0])),
-        Colormap::Viridis.sample(0.0)
-    );
-    assert_eq!(
-        pixel_at(&img, g.to_pixel(l.x[1], l.y[1])),
-        Colormap::Viridis.sample(0.5)
-    );
+    assert_eq!(pixel_at(&img, g.to_pixel(l.x[0], l.y[0])), Colormap::Viridis.sample(0.0));
+    assert_eq!(pixel_at(&img, g.to_pixel(l.x[1], l.y[1])), Colormap::Viridis.sample(0.5));
 }
 
 #[test]
@@ -400,10 +317,7 @@ fn atomic_write_leaves_no_temporary_file() {
     atomic::write(&path, b"first").unwrap();
     atomic::write(&path, b"second").unwrap();
     assert_eq!(std::fs::read(&path).unwrap(), b"second");
-    let names: Vec<_> = std::fs::read_dir(dir.path())
-        .unwrap()
-        .map(|e| e.unwrap().file_name())
-        .collect();
+    let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(names, vec![std::ffi::OsString::from("data.bin")]);
 
     // A failing rename (the target is a non-empty directory) cleans up too.
@@ -420,9 +334,7 @@ fn gif_from_three_pngs_has_three_frames() {
     let n = l.x.len();
     let dir = tempfile::tempdir().unwrap();
     let mut pngs: Vec<PathBuf> = Vec::new();
-    let values: Vec<Vec<f64>> = (0..3)
-        .map(|k| (0..n).map(|i| (i * (k + 1)) as f64).collect())
-        .collect();
+    let values: Vec<Vec<f64>> = (0..3).map(|k| (0..n).map(|i| (i * (k + 1)) as f64).collect()).collect();
     for (k, v) in values.iter().enumerate() {
         let f = frame(&l, vec![Field::scalar("e", "J/kg", v)], false);
         let mut opts = PictureOptions::new("e");
@@ -459,18 +371,8 @@ fn line_plot_renders_series() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("profile.png");
     let series = [
-        Series {
-            label: "exact",
-            x: &x,
-            y: &exact,
-            style: SeriesStyle::Line,
-        },
-        Series {
-            label: "hefp",
-            x: &x,
-            y: &sim,
-            style: SeriesStyle::Points,
-        },
+        Series { label: "exact", x: &x, y: &exact, style: SeriesStyle::Line },
+        Series { label: "hefp", x: &x, y: &sim, style: SeriesStyle::Points },
     ];
     render_lines(&path, "Profile", "x [m]", "ρ [kg/m³]", &series, false).unwrap();
     let img = read_rgb(&path);
@@ -482,12 +384,7 @@ fn line_plot_renders_series() {
     // A log axis skips the non-positive point instead of failing.
     render_lines(&path, "Log", "x [m]", "y", &series, true).unwrap();
     assert!(render_lines(&path, "none", "x", "y", &[], false).is_err());
-    let bad = [Series {
-        label: "",
-        x: &x,
-        y: &exact[..3],
-        style: SeriesStyle::Line,
-    }];
+    let bad = [Series { label: "", x: &x, y: &exact[..3], style: SeriesStyle::Line }];
     assert!(render_lines(&path, "bad", "x", "y", &bad, false).is_err());
 }
 
@@ -518,12 +415,7 @@ fn pictures_do_not_depend_on_particle_order() {
     let mut opts = PictureOptions::new("v");
     opts.width = 640;
     opts.height = 480;
-    render_png(
-        &a,
-        &frame(&l, vec![Field::scalar("v", "", &v)], true),
-        &opts,
-    )
-    .unwrap();
+    render_png(&a, &frame(&l, vec![Field::scalar("v", "", &v)], true), &opts).unwrap();
     let f = frame(&reversed, vec![Field::scalar("v", "", &v_rev)], true);
     render_png(&b, &f, &opts).unwrap();
     assert_eq!(std::fs::read(a).unwrap(), std::fs::read(b).unwrap());

@@ -24,6 +24,7 @@ fn the_documented_presets_are_the_library() {
         let row = doc.lines().find(|l| l.starts_with(&start)).unwrap_or_else(|| panic!("no row for `{}`", p.name));
         assert!(row.ends_with(&format!(" | {} |", p.reference_density)), "{row}: density {}", p.reference_density);
     }
-    let rows = doc.lines().skip_while(|l| !l.starts_with("| `preset` | γ |")).skip(2).take_while(|l| l.starts_with('|'));
+    let rows =
+        doc.lines().skip_while(|l| !l.starts_with("| `preset` | γ |")).skip(2).take_while(|l| l.starts_with('|'));
     assert_eq!(rows.count(), presets.len(), "the table has rows for presets that do not exist");
 }

@@ -53,11 +53,7 @@ pub fn interface(l: Side, r: Side, p_i: f64, u_i: f64, q: Viscosity) -> (f64, f6
     let (dul, dur) = (l.u - u_i, r.u - u_i);
     let z = zl + zr;
     if z > 0.0 && z.is_finite() {
-        (
-            (zr * dpl + zl * dpr + zl * zr * (l.u - r.u)) / z,
-            (zl * dul + zr * dur + (l.p - r.p)) / z,
-            w,
-        )
+        ((zr * dpl + zl * dpr + zl * zr * (l.u - r.u)) / z, (zl * dul + zr * dur + (l.p - r.p)) / z, w)
     } else {
         // Cold matter at rest has no impedance: the mean is the only sensible state.
         (0.5 * (dpl + dpr), 0.5 * (dul + dur), w)

@@ -35,7 +35,16 @@ impl Points {
     pub fn set_positions(&mut self, parts: &Particles) {
         self.n_real = parts.len();
         let n = self.len();
-        for v in [&mut self.x, &mut self.y, &mut self.vx, &mut self.vy, &mut self.p, &mut self.rho, &mut self.c, &mut self.shock_slope] {
+        for v in [
+            &mut self.x,
+            &mut self.y,
+            &mut self.vx,
+            &mut self.vy,
+            &mut self.p,
+            &mut self.rho,
+            &mut self.c,
+            &mut self.shock_slope,
+        ] {
             v.resize(n, 0.0);
         }
         for g in &mut self.grad {
