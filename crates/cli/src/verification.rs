@@ -6,9 +6,9 @@
 use anyhow::{anyhow, Result};
 use hefp_core::diagnostics::Totals;
 use hefp_core::Simulation;
+use hefp_exact::noh::{noh, noh_shock_radius};
 use hefp_exact::riemann::{Primitive, RiemannSolution};
 use hefp_exact::sedov::Sedov;
-use hefp_exact::noh::{noh, noh_shock_radius};
 use hefp_scenario::Scenario;
 
 /// Runs a scenario text to its end time.
@@ -46,7 +46,13 @@ fn binned(profile: &[(f64, f64, f64)], dr: f64, rmax: f64) -> Vec<(f64, f64)> {
 /// Where the binned profile, going outward from its peak, falls below the midpoint
 /// between the peak and `ambient` (linear interpolation): the shock radius.
 fn front_radius(bins: &[(f64, f64)], ambient: f64) -> (f64, f64) {
-    let (k, peak) = bins.iter().enumerate().filter(|(_, b)| b.1.is_finite()).fold((0, f64::MIN), |a, (k, b)| if b.1 > a.1 { (k, b.1) } else { a });
+    let (k, peak) = bins.iter().enumerate().filter(|(_, b)| b.1.is_finite()).fold((0, f64::MIN), |a, (k, b)| {
+        if b.1 > a.1 {
+            (k, b.1)
+        } else {
+            a
+        }
+    });
     let mid = 0.5 * (peak + ambient);
     for w in bins[k..].windows(2) {
         if w[1].1 < mid {
@@ -71,47 +77,66 @@ pub struct SodResult {
     pub profile: Vec<(f64, f64)>,
 }
 
-pub fn sod_text(per_length: usize) -> String {
-    let s = 1.0 / per_length as f64;
+/// The common part of the planar slab problems: 4 particle rows periodic in y between
+/// x = 0 (a wall) and x = `length` (side `xmax`), one ideal gas with γ = 1.4.
+fn slab_text(
+    title: &str,
+    name: &str,
+    end_time: f64,
+    length: f64,
+    xmax: &str,
+    split_ratio: f64,
+    per_length: usize,
+) -> String {
+    let ly = 4.0 / per_length as f64;
     format!(
-        r#"# Sod's shock tube (Sod 1978) as a planar slab: 4 particle rows, periodic in y.
+        r#"# {title}
 [run]
-name = "sod"
+name = "{name}"
 geometry = "planar"
-end_time = 0.2
+end_time = {end_time}
 [domain]
 min = [0.0, 0.0]
-max = [1.0, {ly}]
+max = [{length}, {ly}]
 xmin = "wall"
-xmax = "wall"
+xmax = "{xmax}"
 ymin = "periodic"
 ymax = "periodic"
 [numerics.cloud]
-split_ratio = 0.0
+split_ratio = {split_ratio}
 [[material]]
 name = "gas"
 eos = {{ type = "ideal_gas", gamma = 1.4 }}
-[[body]]
-name = "left"
-material = "gas"
-shape = {{ type = "rectangle", min = [0.0, 0.0], max = [0.5, {ly}] }}
-lattice = {{ type = "square", spacing = {s} }}
-state = {{ density = 1.0, pressure = 1.0, velocity = [0.0, 0.0] }}
-[[body]]
-name = "right"
-material = "gas"
-shape = {{ type = "rectangle", min = [0.5, 0.0], max = [1.0, {ly}] }}
-lattice = {{ type = "square", spacing = {s} }}
-state = {{ density = 0.125, pressure = 0.1, velocity = [0.0, 0.0] }}
-"#,
-        ly = 4.0 * s
+"#
     )
+}
+
+/// A body of the slab problems: gas at rest filling x in [x0, x1].
+fn slab_body(name: &str, x0: f64, x1: f64, density: f64, pressure: f64, per_length: usize) -> String {
+    let s = 1.0 / per_length as f64;
+    let ly = 4.0 * s;
+    format!(
+        r#"[[body]]
+name = "{name}"
+material = "gas"
+shape = {{ type = "rectangle", min = [{x0}, 0.0], max = [{x1}, {ly}] }}
+lattice = {{ type = "square", spacing = {s} }}
+state = {{ density = {density}, pressure = {pressure}, velocity = [0.0, 0.0] }}
+"#
+    )
+}
+
+pub fn sod_text(per_length: usize) -> String {
+    slab_text("Sod's shock tube (Sod 1978) as a planar slab.", "sod", 0.2, 1.0, "wall", 0.0, per_length)
+        + &slab_body("left", 0.0, 0.5, 1.0, 1.0, per_length)
+        + &slab_body("right", 0.5, 1.0, 0.125, 0.1, per_length)
 }
 
 pub fn sod(per_length: usize) -> Result<SodResult> {
     let (sim, t) = run_text(&sod_text(per_length), "sod.toml")?;
-    let exact = RiemannSolution::solve(Primitive { rho: 1.0, u: 0.0, p: 1.0 }, Primitive { rho: 0.125, u: 0.0, p: 0.1 }, 1.4)
-        .map_err(|e| anyhow!("{e}"))?;
+    let exact =
+        RiemannSolution::solve(Primitive { rho: 1.0, u: 0.0, p: 1.0 }, Primitive { rho: 0.125, u: 0.0, p: 0.1 }, 1.4)
+            .map_err(|e| anyhow!("{e}"))?;
     let p = &sim.particles;
     let prof: Vec<(f64, f64, f64)> = (0..p.len()).map(|i| (p.x[i], p.rho[i], p.mass[i] / p.rho[i])).collect();
     let l1_rho = l1(&prof, |x| exact.sample((x - 0.5) / t).rho, 0.0, 1.0)?;
@@ -150,7 +175,15 @@ pub fn sedov_text(spherical: bool, across: usize, full: bool) -> Result<String> 
     let s = 1.0 / across as f64;
     let l = 1.2;
     // The modelled share of the blast: a quadrant (cylindrical), a half or all (sphere).
-    let share = if spherical { if full { 1.0 } else { 0.5 } } else { 0.25 };
+    let share = if spherical {
+        if full {
+            1.0
+        } else {
+            0.5
+        }
+    } else {
+        0.25
+    };
     let (geometry, xmin, ymin) = if spherical { ("axisymmetric", "axis", "wall") } else { ("planar", "wall", "wall") };
     let ylo = if full { -l } else { 0.0 };
     Ok(format!(
@@ -184,7 +217,14 @@ energy = {e}
     ))
 }
 
-fn blast_result(sim: &Simulation, across: usize, exact_radius: f64, exact: impl Fn(f64) -> f64, ambient: f64, inner: f64) -> Result<BlastResult> {
+fn blast_result(
+    sim: &Simulation,
+    across: usize,
+    exact_radius: f64,
+    exact: impl Fn(f64) -> f64,
+    ambient: f64,
+    inner: f64,
+) -> Result<BlastResult> {
     let s = 1.0 / across as f64;
     let prof = radial(sim, |i| sim.particles.rho[i]);
     let bins = binned(&prof, s, 1.5 * exact_radius.max(1e-9) + 5.0 * s);
@@ -215,7 +255,8 @@ pub fn sedov(spherical: bool, across: usize, full: bool) -> Result<BlastResult> 
         sim.step(1.0).map_err(|e| anyhow!("sedov: {e}"))?;
     }
     let j = if spherical { 3 } else { 2 };
-    let exact = Sedov::new(j, 1.4, 1.0, Sedov::new(j, 1.4, 1.0, 1.0).map_err(|e| anyhow!("{e:?}"))?.alpha()).map_err(|e| anyhow!("{e:?}"))?;
+    let exact = Sedov::new(j, 1.4, 1.0, Sedov::new(j, 1.4, 1.0, 1.0).map_err(|e| anyhow!("{e:?}"))?.alpha())
+        .map_err(|e| anyhow!("{e:?}"))?;
     let mut r = blast_result(&sim, across, exact.shock_radius(1.0), |x| exact.state(x, 1.0).rho, 1.0, 0.0)?;
     r.energy_drift = (Totals::of(&sim.particles).energy() - e0) / e0;
     Ok(r)
@@ -273,4 +314,53 @@ pub fn noh_problem(spherical: bool, across: usize) -> Result<NohResult> {
     let w: f64 = zone.iter().map(|q| q.2).sum();
     let plateau_density = zone.iter().map(|q| q.1 * q.2).sum::<f64>() / w;
     Ok(NohResult { blast, plateau_density, exact_plateau: exact(0.5 * rs) })
+}
+
+#[derive(Clone, Debug)]
+pub struct VacuumResult {
+    pub per_length: usize,
+    pub split_ratio: f64,
+    pub l1_rho: f64,
+    pub energy_drift: f64,
+    pub inserted: u64,
+    pub removed: u64,
+    pub profile: Vec<(f64, f64)>,
+}
+
+/// Gas (ρ0 = 1, p0 = 1, γ = 1.4) filling [0, 1] against a wall expands into vacuum
+/// through a free surface at x = 1: a planar slab, t = 0.25.
+pub fn vacuum_text(per_length: usize, split_ratio: f64) -> String {
+    let title = "Expansion of a gas into vacuum (the centred rarefaction, Toro §4.6), planar slab.";
+    slab_text(title, "vacuum", 0.25, 4.0, "free", split_ratio, per_length)
+        + &slab_body("gas", 0.0, 1.0, 1.0, 1.0, per_length)
+}
+
+/// The window of the L1 norm: from the wall to past the fan's resolved part (the fan's
+/// front, 2c0/(γ − 1) t = 1.48 m beyond the surface, lies at 2.48 m).
+pub const VACUUM_WINDOW: (f64, f64) = (0.0, 1.2);
+
+pub fn vacuum(per_length: usize, split_ratio: f64) -> Result<VacuumResult> {
+    let text = vacuum_text(per_length, split_ratio);
+    let scenario = Scenario::parse(&text, "vacuum.toml").map_err(|e| anyhow!("{e}"))?;
+    let mut sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
+    let e0 = Totals::of(&sim.particles).energy();
+    let end = scenario.run.end_time;
+    while sim.time < end {
+        sim.step(end).map_err(|e| anyhow!("vacuum: {e}"))?;
+    }
+    let p = &sim.particles;
+    let prof: Vec<(f64, f64, f64)> = (0..p.len()).map(|i| (p.x[i], p.rho[i], p.mass[i] / p.rho[i])).collect();
+    let exact = |x: f64| hefp_exact::vacuum::expansion(1.0, 1.0, 1.4, (x - 1.0) / end).map_or(f64::NAN, |s| s.rho);
+    let l1_rho = l1(&prof, exact, VACUUM_WINDOW.0, VACUUM_WINDOW.1)?;
+    let mut profile: Vec<(f64, f64)> = prof.iter().map(|q| (q.0, q.1)).collect();
+    profile.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Ok(VacuumResult {
+        per_length,
+        split_ratio,
+        l1_rho,
+        energy_drift: (Totals::of(p).energy() - e0) / e0,
+        inserted: sim.cloud_counts.inserted,
+        removed: sim.cloud_counts.removed,
+        profile,
+    })
 }

@@ -41,24 +41,49 @@ pub fn run(out: &Path, quick: bool) -> Result<()> {
     let scale = if quick { 2 } else { 1 };
 
     // Sod.
-    let sods: Vec<_> = [200 / scale, 400 / scale, 800 / scale].iter().map(|&n| verification::sod(n)).collect::<Result<_>>()?;
+    let sods: Vec<_> =
+        [200 / scale, 400 / scale, 800 / scale].iter().map(|&n| verification::sod(n)).collect::<Result<_>>()?;
     writeln!(md, "## Sod shock tube (planar slab, t = 0.2)\n\n| particles per unit length | L1(ρ) | factor | energy drift | max |v_y| |\n|---:|---:|---:|---:|---:|")?;
     for (k, s) in sods.iter().enumerate() {
         let f = if k > 0 { format!("{:.2}", sods[k - 1].l1_rho / s.l1_rho) } else { "–".into() };
-        writeln!(md, "| {} | {:.5} | {f} | {:.2e} | {:.1e} |", s.per_length, s.l1_rho, s.energy_drift, s.max_transverse_velocity)?;
+        writeln!(
+            md,
+            "| {} | {:.5} | {f} | {:.2e} | {:.1e} |",
+            s.per_length, s.l1_rho, s.energy_drift, s.max_transverse_velocity
+        )?;
     }
     let at400 = sods.iter().find(|s| s.per_length == 400).map(|s| s.l1_rho);
     let factors_ok = sods.windows(2).all(|w| w[0].l1_rho / w[1].l1_rho >= 1.6);
-    writeln!(md, "\nTargets: L1(ρ) ≤ 0.012 at 400: {}; factor ≥ 1.6 per doubling: {}\n", at400.map_or("not run", |v| pass(v <= 0.012)), pass(factors_ok))?;
-    let exact = RiemannSolution::solve(Primitive { rho: 1.0, u: 0.0, p: 1.0 }, Primitive { rho: 0.125, u: 0.0, p: 0.1 }, 1.4).map_err(|e| anyhow!("{e}"))?;
-    let ex: Vec<(f64, f64)> = (0..=1000).map(|k| k as f64 / 1000.0).map(|x| (x, exact.sample((x - 0.5) / 0.2).rho)).collect();
+    writeln!(
+        md,
+        "\nTargets: L1(ρ) ≤ 0.012 at 400: {}; factor ≥ 1.6 per doubling: {}\n",
+        at400.map_or("not run", |v| pass(v <= 0.012)),
+        pass(factors_ok)
+    )?;
+    let exact =
+        RiemannSolution::solve(Primitive { rho: 1.0, u: 0.0, p: 1.0 }, Primitive { rho: 0.125, u: 0.0, p: 0.1 }, 1.4)
+            .map_err(|e| anyhow!("{e}"))?;
+    let ex: Vec<(f64, f64)> =
+        (0..=1000).map(|k| k as f64 / 1000.0).map(|x| (x, exact.sample((x - 0.5) / 0.2).rho)).collect();
     let last = sods.last().ok_or_else(|| anyhow!("no Sod run"))?;
-    plot(out, "sod.png", &format!("Sod, {} particles per unit length, t = 0.2", last.per_length), "x [m]", &last.profile, &ex)?;
+    plot(
+        out,
+        "sod.png",
+        &format!("Sod, {} particles per unit length, t = 0.2", last.per_length),
+        "x [m]",
+        &last.profile,
+        &ex,
+    )?;
     writeln!(md, "![Sod](sod.png)\n")?;
     atomic::write(&out.join("report.md"), md.as_bytes())?;
 
     // Blasts.
-    let blast_table = |md: &mut String, title: &str, rs: &[BlastResult], file: &str, exact: &dyn Fn(f64) -> f64| -> Result<()> {
+    let blast_table = |md: &mut String,
+                       title: &str,
+                       rs: &[BlastResult],
+                       file: &str,
+                       exact: &dyn Fn(f64) -> f64|
+     -> Result<()> {
         writeln!(md, "## {title}\n\n| particles across r_s | shock radius | error | peak ρ | L1(ρ) | energy drift |\n|---:|---:|---:|---:|---:|---:|")?;
         for r in rs {
             writeln!(
@@ -73,17 +98,37 @@ pub fn run(out: &Path, quick: bool) -> Result<()> {
             )?;
         }
         let last = rs.last().ok_or_else(|| anyhow!("no run"))?;
-        let ex: Vec<(f64, f64)> = (1..=600).map(|k| 1.2 * last.exact_radius * k as f64 / 600.0).map(|r| (r, exact(r))).collect();
+        let ex: Vec<(f64, f64)> =
+            (1..=600).map(|k| 1.2 * last.exact_radius * k as f64 / 600.0).map(|r| (r, exact(r))).collect();
         plot(out, file, title, "r [m]", &last.profile, &ex)?;
         writeln!(md, "\n![{title}]({file})\n")?;
         Ok(())
     };
     for spherical in [false, true] {
-        let rs: Vec<_> = [25 / scale, 50 / scale, 100 / scale].iter().map(|&n| verification::sedov(spherical, n, false)).collect::<Result<_>>()?;
+        let rs: Vec<_> = [25 / scale, 50 / scale, 100 / scale]
+            .iter()
+            .map(|&n| verification::sedov(spherical, n, false))
+            .collect::<Result<_>>()?;
         let j = if spherical { 3 } else { 2 };
-        let sedov = hefp_exact::sedov::Sedov::new(j, 1.4, 1.0, hefp_exact::sedov::Sedov::new(j, 1.4, 1.0, 1.0).map_err(|e| anyhow!("{e:?}"))?.alpha()).map_err(|e| anyhow!("{e:?}"))?;
-        let title = if spherical { "Sedov–Taylor, spherical (RZ), γ = 1.4, t = 1" } else { "Sedov–Taylor, cylindrical (planar), γ = 1.4, t = 1" };
-        blast_table(&mut md, title, &rs, if spherical { "sedov_spherical.png" } else { "sedov_cylindrical.png" }, &|r| sedov.state(r, 1.0).rho)?;
+        let sedov = hefp_exact::sedov::Sedov::new(
+            j,
+            1.4,
+            1.0,
+            hefp_exact::sedov::Sedov::new(j, 1.4, 1.0, 1.0).map_err(|e| anyhow!("{e:?}"))?.alpha(),
+        )
+        .map_err(|e| anyhow!("{e:?}"))?;
+        let title = if spherical {
+            "Sedov–Taylor, spherical (RZ), γ = 1.4, t = 1"
+        } else {
+            "Sedov–Taylor, cylindrical (planar), γ = 1.4, t = 1"
+        };
+        blast_table(
+            &mut md,
+            title,
+            &rs,
+            if spherical { "sedov_spherical.png" } else { "sedov_cylindrical.png" },
+            &|r| sedov.state(r, 1.0).rho,
+        )?;
         let fin = rs.last().ok_or_else(|| anyhow!("no run"))?;
         writeln!(
             md,
@@ -95,8 +140,16 @@ pub fn run(out: &Path, quick: bool) -> Result<()> {
         atomic::write(&out.join("report.md"), md.as_bytes())?;
     }
     for spherical in [false, true] {
-        let title = if spherical { "Noh, spherical (RZ), γ = 5/3, t = 0.6" } else { "Noh, cylindrical (planar), γ = 5/3, t = 0.6" };
-        let rs: Vec<_> = match [50 / scale, 100 / scale, 200 / scale].iter().map(|&n| verification::noh_problem(spherical, n)).collect::<Result<Vec<_>>>() {
+        let title = if spherical {
+            "Noh, spherical (RZ), γ = 5/3, t = 0.6"
+        } else {
+            "Noh, cylindrical (planar), γ = 5/3, t = 0.6"
+        };
+        let rs: Vec<_> = match [50 / scale, 100 / scale, 200 / scale]
+            .iter()
+            .map(|&n| verification::noh_problem(spherical, n))
+            .collect::<Result<Vec<_>>>()
+        {
             Ok(rs) => rs,
             Err(e) => {
                 writeln!(md, "## {title}\n\nFAIL: {e}\n")?;
@@ -105,7 +158,15 @@ pub fn run(out: &Path, quick: bool) -> Result<()> {
         };
         writeln!(md, "## {title}\n\n| particles per unit length | plateau ρ | exact | shock radius | error |\n|---:|---:|---:|---:|---:|")?;
         for r in &rs {
-            writeln!(md, "| {} | {:.2} | {:.0} | {:.4} | {:+.2} % |", r.blast.across_radius, r.plateau_density, r.exact_plateau, r.blast.shock_radius, 100.0 * (r.blast.shock_radius / r.blast.exact_radius - 1.0))?;
+            writeln!(
+                md,
+                "| {} | {:.2} | {:.0} | {:.4} | {:+.2} % |",
+                r.blast.across_radius,
+                r.plateau_density,
+                r.exact_plateau,
+                r.blast.shock_radius,
+                100.0 * (r.blast.shock_radius / r.blast.exact_radius - 1.0)
+            )?;
         }
         let fin = rs.last().ok_or_else(|| anyhow!("no run"))?;
         writeln!(
@@ -116,10 +177,50 @@ pub fn run(out: &Path, quick: bool) -> Result<()> {
         )?;
         let j = if spherical { 3 } else { 2 };
         let file = if spherical { "noh_spherical.png" } else { "noh_cylindrical.png" };
-        let ex: Vec<(f64, f64)> = (1..=600).map(|k| k as f64 / 600.0).map(|r| (r, hefp_exact::noh::noh(j, 5.0 / 3.0, 1.0, 1.0, r, 0.6).map(|s| s.rho).unwrap_or(f64::NAN))).collect();
+        let ex: Vec<(f64, f64)> = (1..=600)
+            .map(|k| k as f64 / 600.0)
+            .map(|r| (r, hefp_exact::noh::noh(j, 5.0 / 3.0, 1.0, 1.0, r, 0.6).map(|s| s.rho).unwrap_or(f64::NAN)))
+            .collect();
         plot(out, file, title, "r [m]", &fin.blast.profile, &ex)?;
         writeln!(md, "![{title}]({file})\n")?;
         atomic::write(&out.join("report.md"), md.as_bytes())?;
+    }
+    // Expansion into vacuum through a free surface, with and without insertion.
+    let title = "Expansion into vacuum (planar slab, γ = 1.4, t = 0.25)";
+    writeln!(md, "## {title}\n\n| particles per unit length | insertion | L1(ρ) on [0, 1.2] | factor | inserted | energy drift |\n|---:|---|---:|---:|---:|---:|")?;
+    let mut finest = None;
+    for split in [0.0, 2.0] {
+        let runs: Vec<_> = [50 / scale, 100 / scale, 200 / scale]
+            .iter()
+            .map(|&n| verification::vacuum(n, split))
+            .collect::<Result<_>>()?;
+        for (k, r) in runs.iter().enumerate() {
+            let f = if k > 0 { format!("{:.2}", runs[k - 1].l1_rho / r.l1_rho) } else { "–".into() };
+            let ins = if split > 0.0 { format!("split at {split}") } else { "off".into() };
+            writeln!(
+                md,
+                "| {} | {ins} | {:.5} | {f} | {} | {:.1e} |",
+                r.per_length, r.l1_rho, r.inserted, r.energy_drift
+            )?;
+        }
+        if split > 0.0 {
+            finest = runs.last().cloned();
+        }
+    }
+    if let Some(last) = finest {
+        let ex: Vec<(f64, f64)> = (0..=1000)
+            .map(|k| 2.6 * k as f64 / 1000.0)
+            .map(|x| (x, hefp_exact::vacuum::expansion(1.0, 1.0, 1.4, (x - 1.0) / 0.25).map_or(f64::NAN, |s| s.rho)))
+            .collect();
+        plot(
+            out,
+            "vacuum.png",
+            &format!("{title}, {} per unit length, insertion on", last.per_length),
+            "x [m]",
+            &last.profile,
+            &ex,
+        )?;
+        writeln!(md, "\n![{title}](vacuum.png)\n")?;
     }
     atomic::write(&out.join("report.md"), md.as_bytes())?;
     print!("{md}");

@@ -36,7 +36,12 @@ fn sedov_spherical_in_rz_shock_radius_energy_and_axial_momentum() {
     let r = verification::sedov(true, 20, true).expect("Sedov runs");
     assert!((r.shock_radius / r.exact_radius - 1.0).abs() < 0.015, "shock radius {}", r.shock_radius);
     assert!(r.energy_drift.abs() < 0.005, "energy drift {}", r.energy_drift);
-    assert!(r.axial_momentum.abs() < 1e-10 * r.momentum_scale, "axial momentum {} of {}", r.axial_momentum, r.momentum_scale);
+    assert!(
+        r.axial_momentum.abs() < 1e-10 * r.momentum_scale,
+        "axial momentum {} of {}",
+        r.axial_momentum,
+        r.momentum_scale
+    );
 }
 
 #[test]
@@ -51,4 +56,31 @@ fn noh_spherical_in_rz_plateau_and_shock_radius() {
     let r = verification::noh_problem(true, 40).expect("Noh runs");
     assert!((r.plateau_density / r.exact_plateau - 1.0).abs() < 0.05, "plateau {}", r.plateau_density);
     assert!((r.blast.shock_radius / r.blast.exact_radius - 1.0).abs() < 0.02, "shock radius {}", r.blast.shock_radius);
+}
+
+#[test]
+fn vacuum_expansion_converges_and_conserves_energy() {
+    // Gas expanding into vacuum through a free surface, against the centred rarefaction:
+    // L1(ρ) over the wall-to-fan window falls by ≥ 1.6 per doubling (measured 1.79, 1.80),
+    // and the only energy not conserved to round-off is the dual-energy switch in the
+    // cold, fast front (|drift| < 1e-4).
+    let runs: Vec<_> = [25, 50, 100].iter().map(|&n| verification::vacuum(n, 0.0).expect("vacuum runs")).collect();
+    for w in runs.windows(2) {
+        assert!(w[0].l1_rho / w[1].l1_rho >= 1.6, "L1 {} -> {}", w[0].l1_rho, w[1].l1_rho);
+    }
+    for r in &runs {
+        assert!(r.energy_drift.abs() < 1e-4, "energy drift {} at {}", r.energy_drift, r.per_length);
+    }
+}
+
+#[test]
+fn vacuum_expansion_with_insertion_keeps_its_accuracy() {
+    // Particles split where the gas thins out; the split must conserve energy and may
+    // not make the profile worse by more than half (measured: 1.32 times the error
+    // without insertion at 100 per unit length).
+    let plain = verification::vacuum(100, 0.0).expect("vacuum runs");
+    let split = verification::vacuum(100, 2.0).expect("vacuum with insertion runs");
+    assert!(split.inserted > 0, "nothing was inserted");
+    assert!(split.energy_drift.abs() < 1e-4, "energy drift {}", split.energy_drift);
+    assert!(split.l1_rho <= 1.5 * plain.l1_rho, "L1 {} with insertion, {} without", split.l1_rho, plain.l1_rho);
 }

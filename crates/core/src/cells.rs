@@ -10,10 +10,15 @@
 //! pair fluxes across it conserve momentum and energy. Mirror images make the bisector
 //! with a particle's own image the wall (or the axis) itself.
 //!
-//! Free surfaces: a particle on the hull of the cloud (its Delaunay neighbours leave an
-//! angular gap of 180° or more) is cut by a plane 0.6 spacings out along the centre of
-//! each of the 8 sectors that lie in the gap; those faces and any box faces left are vacuum faces (no neighbour, zero
-//! pressure). (A concave surface is bridged by Delaunay edges and not detected yet.)
+//! Free surfaces: every cell is also cut to a disc (a 16-gon) about its particle, of
+//! radius the mean distance to its near Delaunay neighbours (those within twice the
+//! nearest). Interior cells lie well inside their disc and are left whole; a cell at a
+//! surface, or beside a hole, reaches one spacing into the vacuum and no farther. The
+//! disc comes from the positions alone and changes continuously with them: a surface
+//! rule that switches on and off (a gap in the neighbours' directions) makes cells jump
+//! in size as the surface moves, and one scaled by the cell's own size feeds back on
+//! itself. The disc's faces and any box faces left are vacuum faces (no neighbour, zero
+//! pressure). A lone particle's cell has the area h².
 //!
 //! Axisymmetric cells are rings: volume `V = 2π ∫ r dA`, face area `2π r_mid l`.
 //! Planar: `V = A` and face area `l` per unit depth.
@@ -25,8 +30,14 @@ use rayon::prelude::*;
 /// cell that has neighbours all round (even beside a much larger cell).
 const BOX: f64 = 8.0;
 
-/// Distance of a vacuum plane from its particle, in spacings, along each empty sector.
-const SURFACE: f64 = 0.6;
+/// Radius of the disc a cell is cut to, in mean distances to its near Delaunay
+/// neighbours: wide enough to leave interior cells whole.
+const REACH: f64 = 1.25;
+/// Sides of the polygon that stands for the disc.
+const DISC_SIDES: usize = 16;
+/// Apothem of the 16-gon of area 1, `1 / √(16 tan(π/16))`: a lone particle's cell has
+/// the area h².
+const LONE_APOTHEM: f64 = 0.5605432349586118;
 
 /// Most faces a cell may have.
 pub const MAX_FACES: usize = 24;
@@ -45,6 +56,8 @@ pub struct Face {
     /// Face midpoint.
     pub mx: f64,
     pub my: f64,
+    /// Length of the face in the plane (m).
+    pub len: f64,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -97,56 +110,51 @@ fn clip(poly: &mut Vec<Vertex>, mx: f64, my: f64, nx: f64, ny: f64, label: u32, 
     }
 }
 
-/// Cuts the cell of particle `i`.
-fn cut(i: usize, list: &NeighbourList, px: &[f64], py: &[f64], h: &[f64], axisymmetric: bool, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>, out: (&mut f64, &mut f64, &mut u32, &mut [Face]), centroid: (&mut f64, &mut f64)) {
-    let (area, volume, count, faces) = out;
-    let (xi, yi, b) = (px[i], py[i], BOX * h[i]);
+/// The points cells are cut among: the real particles first, then images up to
+/// `solid`, then vacuum points ([`crate::surface`]).
+#[derive(Clone, Copy)]
+pub struct CutPoints<'a> {
+    pub x: &'a [f64],
+    pub y: &'a [f64],
+    pub solid: usize,
+}
+
+/// The outline of particle `i`'s cell (spacing `h`), into `poly`.
+fn outline(i: usize, list: &NeighbourList, pts: CutPoints, h: f64, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>) {
+    let CutPoints { x: px, y: py, solid } = pts;
+    let (xi, yi, b) = (px[i], py[i], BOX * h);
     poly.clear();
     for (x, y) in [(xi - b, yi - b), (xi + b, yi - b), (xi + b, yi + b), (xi - b, yi + b)] {
         poly.push(Vertex { x, y, edge: VACUUM });
     }
-    // A particle on the hull of the cloud has its Delaunay neighbours within a half
-    // plane: an angular gap of 180° or more. Each sector whose centre lies inside that
-    // gap (by at least half a sector) cuts the cell with a vacuum plane.
-    let mut angles = [0.0f64; MAX_CLIP];
-    let na = list.clip_of(i).len();
-    for (a, &j) in angles.iter_mut().zip(list.clip_of(i)) {
-        *a = (py[j as usize] - yi).atan2(px[j as usize] - xi);
-    }
-    let angles = &mut angles[..na];
-    angles.sort_unstable_by(f64::total_cmp);
-    let tau = 2.0 * std::f64::consts::PI;
-    let (mut gap, mut from) = (if na == 0 { tau } else { 0.0 }, 0.0);
-    for k in 0..na {
-        let next = if k + 1 < na { angles[k + 1] } else { angles[0] + tau };
-        if next - angles[k] > gap {
-            (gap, from) = (next - angles[k], angles[k]);
-        }
-    }
-    if gap >= std::f64::consts::PI * (1.0 - 1e-9) {
-        let margin = std::f64::consts::FRAC_PI_8;
-        for k in 0..8 {
-            let theta = k as f64 * std::f64::consts::FRAC_PI_4;
-            let inside = (theta - from).rem_euclid(tau);
-            if na == 0 || (inside >= margin && inside <= gap - margin) {
-                let (ny, nx) = theta.sin_cos();
-                let d = SURFACE * h[i];
-                clip(poly, xi + d * nx, yi + d * ny, nx, ny, VACUUM, scratch);
-            }
-        }
-    }
+    let mut reach = 0.0;
     for &j in list.clip_of(i) {
         let (dx, dy) = (px[j as usize] - xi, py[j as usize] - yi);
         let d = (dx * dx + dy * dy).sqrt();
+        reach += d;
         // Points beyond twice the farthest corner cannot cut the cell.
         let rmax2 = poly.iter().map(|v| (v.x - xi).powi(2) + (v.y - yi).powi(2)).fold(0.0, f64::max);
         if d * d <= 4.0 * rmax2 {
-            clip(poly, xi + 0.5 * dx, yi + 0.5 * dy, dx / d, dy / d, j, scratch);
+            let label = if (j as usize) < solid { j } else { VACUUM };
+            clip(poly, xi + 0.5 * dx, yi + 0.5 * dy, dx / d, dy / d, label, scratch);
         }
     }
-    // Area, first moment (for the ring volume) and faces.
+    let counted = list.clip_of(i).len();
+    let radius = if counted == 0 { LONE_APOTHEM * h } else { REACH * reach / counted as f64 };
+    // The disc: only where the cell reaches beyond it (a surface, or a hole).
+    let beyond = |v: &Vertex| (v.x - xi).powi(2) + (v.y - yi).powi(2) > radius * radius;
+    if poly.iter().any(beyond) {
+        for k in 0..DISC_SIDES {
+            let theta = (k as f64 + 0.5) * std::f64::consts::TAU / DISC_SIDES as f64;
+            let (ny, nx) = theta.sin_cos();
+            clip(poly, xi + radius * nx, yi + radius * ny, nx, ny, VACUUM, scratch);
+        }
+    }
+}
+
+/// Area and first moments `∫ x dA`, `∫ y dA` of a polygon.
+fn moments(poly: &[Vertex]) -> (f64, f64, f64) {
     let (mut a, mut ar, mut az) = (0.0, 0.0, 0.0);
-    let mut nf = 0;
     let k = poly.len();
     for e in 0..k {
         let (p, q) = (poly[e], poly[(e + 1) % k]);
@@ -154,6 +162,30 @@ fn cut(i: usize, list: &NeighbourList, px: &[f64], py: &[f64], h: &[f64], axisym
         a += 0.5 * cross;
         ar += cross * (p.x + q.x) / 6.0;
         az += cross * (p.y + q.y) / 6.0;
+    }
+    (a, ar, az)
+}
+
+/// Cuts the cell of particle `i`.
+fn cut(
+    i: usize,
+    list: &NeighbourList,
+    pts: CutPoints,
+    h: &[f64],
+    axisymmetric: bool,
+    poly: &mut Vec<Vertex>,
+    scratch: &mut Vec<Vertex>,
+    out: (&mut f64, &mut f64, &mut u32, &mut [Face]),
+    centroid: (&mut f64, &mut f64),
+) {
+    let (area, volume, count, faces) = out;
+    outline(i, list, pts, h[i], poly, scratch);
+    // Area, first moment (for the ring volume) and faces.
+    let (a, ar, az) = moments(poly);
+    let mut nf = 0;
+    let k = poly.len();
+    for e in 0..k {
+        let (p, q) = (poly[e], poly[(e + 1) % k]);
         let (ex, ey) = (q.x - p.x, q.y - p.y);
         let len = (ex * ex + ey * ey).sqrt();
         if len <= 0.0 || nf == MAX_FACES {
@@ -161,7 +193,7 @@ fn cut(i: usize, list: &NeighbourList, px: &[f64], py: &[f64], h: &[f64], axisym
         }
         let (mx, my) = (0.5 * (p.x + q.x), 0.5 * (p.y + q.y));
         let face_area = if axisymmetric { 2.0 * std::f64::consts::PI * mx.max(0.0) * len } else { len };
-        faces[nf] = Face { neighbour: p.edge, area: face_area, nx: ey / len, ny: -ex / len, mx, my };
+        faces[nf] = Face { neighbour: p.edge, area: face_area, nx: ey / len, ny: -ex / len, mx, my, len };
         nf += 1;
     }
     *area = a;
@@ -170,17 +202,50 @@ fn cut(i: usize, list: &NeighbourList, px: &[f64], py: &[f64], h: &[f64], axisym
     if a > 0.0 {
         (*centroid.0, *centroid.1) = (ar / a, az / a);
     } else {
-        (*centroid.0, *centroid.1) = (xi, yi);
+        (*centroid.0, *centroid.1) = (pts.x[i], pts.y[i]);
+    }
+}
+
+/// The fraction of particle `i`'s cell volume (ring volume in RZ) that lies behind the
+/// line through the particle normal to the unit vector `(ex, ey)`, i.e. where
+/// `(x − x_i)·e < 0`: how a particle split along `e` divides its mass, so that both
+/// halves start at the parent's density. `h` is the particle's spacing; the points are
+/// those the cells were cut among ([`Cells::build`]).
+pub fn fraction_behind(
+    i: usize,
+    list: &NeighbourList,
+    pts: CutPoints,
+    h: f64,
+    axisymmetric: bool,
+    (ex, ey): (f64, f64),
+) -> f64 {
+    let (mut poly, mut scratch) = (Vec::with_capacity(MAX_VERTICES), Vec::with_capacity(MAX_VERTICES));
+    outline(i, list, pts, h, &mut poly, &mut scratch);
+    let volume = |poly: &[Vertex]| {
+        let (a, ar, _) = moments(poly);
+        if axisymmetric {
+            ar
+        } else {
+            a
+        }
+    };
+    let whole = volume(&poly);
+    clip(&mut poly, pts.x[i], pts.y[i], ex, ey, VACUUM, &mut scratch);
+    let behind = volume(&poly);
+    if whole > 0.0 {
+        (behind / whole).clamp(0.0, 1.0)
+    } else {
+        0.5
     }
 }
 
 impl Cells {
-    /// Cells of the real particles at positions (px, py) (points beyond the real ones
-    /// are images), with spacings `h`. A real neighbour that cuts a cell but did not
+    /// Cells of the real particles at positions (px, py): the real ones first, then
+    /// images up to `solid`, then vacuum points ([`crate::surface`]); spacings `h`. A real neighbour that cuts a cell but did not
     /// find the particle in its own search (a large cell beside small ones) is added to
     /// that neighbour's clip list and its cell cut again, so that every face between
     /// two real particles is seen from both sides.
-    pub fn build(&mut self, list: &mut NeighbourList, px: &[f64], py: &[f64], h: &[f64], axisymmetric: bool) {
+    pub fn build(&mut self, list: &mut NeighbourList, pts: CutPoints, h: &[f64], axisymmetric: bool) {
         let n = list.count.len();
         self.area.resize(n, 0.0);
         self.volume.resize(n, 0.0);
@@ -196,7 +261,7 @@ impl Cells {
             .for_each_init(
                 || (Vec::with_capacity(MAX_VERTICES), Vec::with_capacity(MAX_VERTICES)),
                 |(poly, scratch), (i, ((area, volume, count, cx, cy), faces))| {
-                    cut(i, lst, px, py, h, axisymmetric, poly, scratch, (area, volume, count, faces), (cx, cy));
+                    cut(i, lst, pts, h, axisymmetric, poly, scratch, (area, volume, count, faces), (cx, cy));
                 },
             );
         let (mut poly, mut scratch) = (Vec::new(), Vec::new());
@@ -205,7 +270,10 @@ impl Cells {
             for i in 0..n {
                 for f in self.faces_of(i) {
                     let j = f.neighbour as usize;
-                    if j < n && !self.faces_of(j).iter().any(|g| g.neighbour as usize == i) && !list.clip_of(j).contains(&(i as u32)) {
+                    if j < n
+                        && !self.faces_of(j).iter().any(|g| g.neighbour as usize == i)
+                        && !list.clip_of(j).contains(&(i as u32))
+                    {
                         missing.push((j as u32, i as u32));
                     }
                 }
@@ -218,7 +286,12 @@ impl Cells {
             for &(j, i) in &missing {
                 let j = j as usize;
                 let c = list.clip_count[j] as usize;
-                let slot = if c < MAX_CLIP { list.clip_count[j] += 1; c } else { MAX_CLIP - 1 };
+                let slot = if c < MAX_CLIP {
+                    list.clip_count[j] += 1;
+                    c
+                } else {
+                    MAX_CLIP - 1
+                };
                 list.clip[j * MAX_CLIP + slot] = i;
             }
             let mut last = u32::MAX;
@@ -229,9 +302,57 @@ impl Cells {
                 last = j;
                 let j = j as usize;
                 let faces = &mut self.faces[j * MAX_FACES..(j + 1) * MAX_FACES];
-                cut(j, list, px, py, h, axisymmetric, &mut poly, &mut scratch, (&mut self.area[j], &mut self.volume[j], &mut self.face_count[j], faces), (&mut self.centroid_x[j], &mut self.centroid_y[j]));
+                let out = (&mut self.area[j], &mut self.volume[j], &mut self.face_count[j], faces);
+                let centroid = (&mut self.centroid_x[j], &mut self.centroid_y[j]);
+                cut(j, list, pts, h, axisymmetric, &mut poly, &mut scratch, out, centroid);
             }
         }
+        self.share_faces(axisymmetric);
+    }
+
+    /// Makes every face between two real particles one and the same seen from both
+    /// sides. Both cells put the face on the pair's bisector, but at a free surface a
+    /// vacuum plane may cut one cell's face short: the pair then shares only the overlap
+    /// of the two segments, and the rest of the longer one borders vacuum (it takes no
+    /// flux); a face that lies wholly beyond the other cell's vacuum planes (the other
+    /// cell has no face with this one) borders vacuum all along. The face is computed from the lower-numbered particle's view, so the two
+    /// copies agree bit for bit and pair fluxes conserve momentum and energy exactly.
+    fn share_faces(&mut self, axisymmetric: bool) {
+        let n = self.face_count.len();
+        let (count, faces) = (&self.face_count, &self.faces);
+        let of = |i: usize| &faces[i * MAX_FACES..i * MAX_FACES + count[i] as usize];
+        let shared = |f: &Face, g: &Face| -> Face {
+            // Tangent of f; g lies on the same line, its interval measured along it.
+            let (tx, ty) = (-f.ny, f.nx);
+            let s = (g.mx - f.mx) * tx + (g.my - f.my) * ty;
+            let lo = (-0.5 * f.len).max(s - 0.5 * g.len);
+            let hi = (0.5 * f.len).min(s + 0.5 * g.len);
+            let len = (hi - lo).max(0.0);
+            let c = 0.5 * (lo + hi);
+            let (mx, my) = (f.mx + c * tx, f.my + c * ty);
+            let area = if axisymmetric { 2.0 * std::f64::consts::PI * mx.max(0.0) * len } else { len };
+            Face { neighbour: f.neighbour, area, nx: f.nx, ny: f.ny, mx, my, len }
+        };
+        let mut out = faces.clone();
+        out.par_chunks_mut(MAX_FACES).enumerate().for_each(|(i, mine)| {
+            for f in mine[..count[i] as usize].iter_mut() {
+                let j = f.neighbour as usize;
+                if j >= n {
+                    continue;
+                }
+                let Some(g) = of(j).iter().find(|g| g.neighbour as usize == i) else {
+                    f.neighbour = VACUUM;
+                    continue;
+                };
+                *f = if i < j {
+                    shared(f, g)
+                } else {
+                    let s = shared(g, f);
+                    Face { neighbour: f.neighbour, nx: -s.nx, ny: -s.ny, ..s }
+                };
+            }
+        });
+        self.faces = out;
     }
 
     pub fn faces_of(&self, i: usize) -> &[Face] {
@@ -250,7 +371,12 @@ mod tests {
     fn cloud(n: usize, jitter: f64) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
         let (x, y): (Vec<f64>, Vec<f64>) = (0..n * n)
-            .map(|k| ((k % n) as f64 + 0.5 + jitter * rng.gen_range(-0.5..0.5), (k / n) as f64 + 0.5 + jitter * rng.gen_range(-0.5..0.5)))
+            .map(|k| {
+                (
+                    (k % n) as f64 + 0.5 + jitter * rng.gen_range(-0.5..0.5),
+                    (k / n) as f64 + 0.5 + jitter * rng.gen_range(-0.5..0.5),
+                )
+            })
             .unzip();
         let h = vec![1.0; x.len()];
         (x, y, h)
@@ -262,7 +388,7 @@ mod tests {
         let mut list = select_brute_force(&x, &y, &h, &RULE);
         crate::neighbours::delaunay_clip_lists(&x, &y, &mut list);
         let mut c = Cells::default();
-        c.build(&mut list, &x, &y, &h, false);
+        c.build(&mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, false);
         for i in 0..x.len() {
             let interior = (2.5..9.5).contains(&x[i]) && (2.5..9.5).contains(&y[i]);
             if !interior {
@@ -283,7 +409,7 @@ mod tests {
         let mut list = select_brute_force(&x, &y, &h, &RULE);
         crate::neighbours::delaunay_clip_lists(&x, &y, &mut list);
         let mut c = Cells::default();
-        c.build(&mut list, &x, &y, &h, false);
+        c.build(&mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, false);
         let closed = |k: usize| c.faces_of(k).iter().all(|f| f.neighbour != VACUUM);
         let mut shared = 0;
         for i in (0..x.len()).filter(|&i| closed(i)) {
@@ -293,7 +419,8 @@ mod tests {
                     continue;
                 }
                 shared += 1;
-                let g = c.faces_of(j).iter().find(|g| g.neighbour as usize == i).expect("face seen from the other side");
+                let g =
+                    c.faces_of(j).iter().find(|g| g.neighbour as usize == i).expect("face seen from the other side");
                 assert!((f.area - g.area).abs() < 1e-12 && (f.nx + g.nx).abs() < 1e-12 && (f.ny + g.ny).abs() < 1e-12);
             }
         }
@@ -301,14 +428,56 @@ mod tests {
     }
 
     #[test]
+    fn faces_on_a_free_surface_are_shared_exactly() {
+        // A disk of jittered particles with vacuum all round: the hull cells are cut by
+        // vacuum planes, and still every face between two particles is one face.
+        let (mut x, mut y) = (Vec::new(), Vec::new());
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
+        for k in 0..400 {
+            let (a, b) = ((k % 20) as f64 - 9.5, (k / 20) as f64 - 9.5);
+            if a * a + b * b < 81.0 {
+                x.push(a + 0.3 * rng.gen_range(-0.5..0.5));
+                y.push(b + 0.3 * rng.gen_range(-0.5..0.5));
+            }
+        }
+        let h = vec![1.0; x.len()];
+        for axisymmetric in [false, true] {
+            let xs: Vec<f64> = x.iter().map(|v| v + if axisymmetric { 20.0 } else { 0.0 }).collect();
+            let mut list = select_brute_force(&xs, &y, &h, &RULE);
+            crate::neighbours::delaunay_clip_lists(&xs, &y, &mut list);
+            let mut c = Cells::default();
+            c.build(&mut list, CutPoints { x: &xs, y: &y, solid: xs.len() }, &h, axisymmetric);
+            let (mut sx, mut sy, mut total, mut vacuum) = (0.0, 0.0, 0.0, 0);
+            for i in 0..xs.len() {
+                for f in c.faces_of(i) {
+                    if f.neighbour == VACUUM {
+                        vacuum += 1;
+                        continue;
+                    }
+                    let j = f.neighbour as usize;
+                    let g =
+                        c.faces_of(j).iter().find(|g| g.neighbour as usize == i).expect("face seen from both sides");
+                    assert_eq!((f.area, f.nx, f.ny), (g.area, -g.nx, -g.ny), "face {i}-{j}");
+                    sx += f.area * f.nx;
+                    sy += f.area * f.ny;
+                    total += f.area;
+                }
+            }
+            assert!(vacuum > 40);
+            // Equal and opposite pairs: what is left is the round-off of the sum.
+            assert!(sx.abs().max(sy.abs()) < 1e-14 * total, "shared faces do not cancel: {sx} {sy} of {total}");
+        }
+    }
+
+    #[test]
     fn ring_volume_of_a_lone_cell() {
-        // A lone particle at r = 5 with h = 0.5: every sector is empty, so the cell is
-        // the regular octagon with apothem 0.3: area 8 · 0.3² · tan(22.5°), centroid r = 5.
+        // A lone particle at r = 5 with h = 0.5: its cell is the 16-gon of area h²,
+        // centroid r = 5.
         let (x, y, h) = (vec![5.0], vec![0.0], vec![0.5]);
         let mut list = select_brute_force(&x, &y, &h, &RULE);
         let mut c = Cells::default();
-        c.build(&mut list, &x, &y, &h, true);
-        let a = 8.0 * 0.09 * (std::f64::consts::PI / 8.0).tan();
+        c.build(&mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, true);
+        let a = 0.25;
         assert!((c.area[0] - a).abs() < 1e-14);
         assert!((c.volume[0] - 2.0 * std::f64::consts::PI * a * 5.0).abs() < 1e-12);
         assert!(c.faces_of(0).iter().all(|f| f.neighbour == VACUUM));

@@ -2,12 +2,17 @@
 //!
 //! - **Insertion** where particles spread apart: a particle whose spacing has grown to
 //!   `split_ratio` times its initial spacing (or its spacing when it was last split) is
-//!   split in two along the direction in
-//!   which its neighbours lie farthest. Each half takes half the mass and the parent's
-//!   velocity, energy and density, at ±h/4 about the parent: mass, momentum and energy
-//!   are conserved exactly (and so is the centre of mass).
+//!   split in two along the direction in which its neighbours lie farthest. The line
+//!   through the parent normal to that direction divides its cell in two, and each half
+//!   takes the mass of its part of the cell (so both start at the parent's density) and
+//!   the parent's velocity and energy: mass, momentum and energy are conserved exactly.
+//!   The halves start a tenth of a spacing apart, about the parent's centre of mass, so
+//!   that their cells together are close to the parent's and the neighbours' cells
+//!   barely change
+//!   (as in moving-mesh codes, e.g. AREPO); the cell-centroid regularisation then moves
+//!   them apart over the next steps.
 //! - **Merging** where particles crowd: two particles of the same material closer than
-//!   `merge_fraction` times the smaller spacing become one at their centre of mass, with
+//!   `merge_fraction` times the smaller spacing, and still approaching, become one at their centre of mass, with
 //!   the summed mass and momentum; the kinetic energy lost in the merge goes into internal
 //!   energy, so total energy is conserved exactly.
 //! - **Detached points**: a particle with neighbours in at most two of its eight sectors
@@ -63,13 +68,18 @@ pub fn merged(a: ParticleInit, b: ParticleInit) -> ParticleInit {
     }
 }
 
-/// The two halves of `a`, split along the unit direction `(ex, ey)`.
-pub fn split(a: ParticleInit, ex: f64, ey: f64) -> [ParticleInit; 2] {
-    let d = 0.25 * a.h;
-    let half = ParticleInit { mass: 0.5 * a.mass, h: a.h * std::f64::consts::FRAC_1_SQRT_2, ..a };
+/// Separation of the two halves of a split particle, in spacings of the parent.
+const SPLIT_SEPARATION: f64 = 0.25;
+
+/// The two halves of `a`, split along the unit direction `(ex, ey)`, `d` apart; the
+/// first takes the fraction `behind` of the mass and lies behind (towards −e).
+pub fn split(a: ParticleInit, ex: f64, ey: f64, behind: f64, d: f64) -> [ParticleInit; 2] {
+    let h = a.h * std::f64::consts::FRAC_1_SQRT_2;
+    // Offsets −d(1−f) and +d f keep the centre of mass where it was.
+    let (db, da) = (d * (1.0 - behind), d * behind);
     [
-        ParticleInit { x: a.x - d * ex, y: a.y - d * ey, ..half },
-        ParticleInit { x: a.x + d * ex, y: a.y + d * ey, ..half },
+        ParticleInit { mass: behind * a.mass, h, x: a.x - db * ex, y: a.y - db * ey, ..a },
+        ParticleInit { mass: a.mass - behind * a.mass, h, x: a.x + da * ex, y: a.y + da * ey, ..a },
     ]
 }
 
@@ -92,8 +102,16 @@ fn stretch_direction(p: &Particles, list: &NeighbourList, i: usize) -> (f64, f64
 }
 
 /// One pass of merging, removal and splitting. `list` holds the stencils of the step
-/// just taken (indices ≥ `p.len()` are boundary points and are skipped).
-pub fn maintain(p: &mut Particles, list: &NeighbourList, rules: &CloudRules, counts: &mut CloudCounts) {
+/// just taken (indices ≥ `p.len()` are boundary points and are skipped);
+/// `fraction_behind(i, h_i, ex, ey)` is the part of particle i's cell behind the line
+/// through it normal to `e` ([`crate::cells::fraction_behind`]).
+pub fn maintain(
+    p: &mut Particles,
+    list: &NeighbourList,
+    rules: &CloudRules,
+    counts: &mut CloudCounts,
+    fraction_behind: impl Fn(usize, f64, f64, f64) -> f64,
+) {
     let n = p.len();
     let mut touched = vec![false; n];
     let mut remove = vec![false; n];
@@ -116,7 +134,9 @@ pub fn maintain(p: &mut Particles, list: &NeighbourList, rules: &CloudRules, cou
             }
         }
         let Some((d, j)) = nearest else { continue };
-        let crowded = rules.merge_fraction > 0.0 && d < rules.merge_fraction * p.h[i].min(p.h[j]);
+        // Approaching: the two halves of a fresh split (same velocity) are left alone.
+        let approaching = (p.x[j] - p.x[i]) * (p.vx[j] - p.vx[i]) + (p.y[j] - p.y[i]) * (p.vy[j] - p.vy[i]) < 0.0;
+        let crowded = rules.merge_fraction > 0.0 && d < rules.merge_fraction * p.h[i].min(p.h[j]) && approaching;
         if crowded || detached {
             let q = merged(p.get(j), p.get(i));
             let h0 = (p.h0[i].powi(2) + p.h0[j].powi(2)).sqrt();
@@ -136,7 +156,8 @@ pub fn maintain(p: &mut Particles, list: &NeighbourList, rules: &CloudRules, cou
         for i in 0..p.len() {
             if p.h[i] > rules.split_ratio * p.h0[i] {
                 let (ex, ey) = stretch_direction(p, list, i);
-                let [a, b] = split(p.get(i), ex, ey);
+                let d = SPLIT_SEPARATION * p.h[i];
+                let [a, b] = split(p.get(i), ex, ey, fraction_behind(i, p.h[i], ex, ey), d);
                 // The halves start afresh: each splits again only once it has spread by
                 // another factor split_ratio.
                 let h0 = a.h;
@@ -196,7 +217,7 @@ mod tests {
     fn split_conserves_mass_momentum_energy_and_centre_of_mass() {
         let a = q(0.3, 2.0, 1.5, 4.0);
         let before = totals(&[a]);
-        let after = totals(&split(a, 0.6, 0.8));
+        let after = totals(&split(a, 0.6, 0.8, 0.3, 0.02));
         for k in 0..5 {
             assert!((before[k] - after[k]).abs() <= 1e-14 * before[k].abs().max(1.0), "total {k}");
         }

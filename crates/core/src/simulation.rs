@@ -16,7 +16,7 @@
 //! ```
 
 use crate::boundary::Domain;
-use crate::cells::Cells;
+use crate::cells::{self, Cells, CutPoints};
 use crate::cloud::{self, CloudCounts, CloudRules};
 use crate::geometry::Geometry;
 use crate::material::Material;
@@ -26,6 +26,7 @@ use crate::physics::gas_dynamics::{self, Rates, Settings};
 use crate::physics::pair_flux::Viscosity;
 use crate::physics::points::Points;
 use crate::stencil::Stencils;
+use crate::surface::VacuumPoints;
 use crate::timestep::{self, Choice, Controls, Limit};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -184,6 +185,10 @@ struct Workspace {
     stencils: Stencils,
     cells: Cells,
     points: Points,
+    vacuum: VacuumPoints,
+    /// Every point the cells are cut among: `points`, then the vacuum points.
+    cut_x: Vec<f64>,
+    cut_y: Vec<f64>,
     rates0: Rates,
     rates1: Rates,
     radius: Vec<f64>,
@@ -211,7 +216,13 @@ impl Simulation {
     /// A simulation of the given particles. Their masses are set from the densities
     /// they were given and the volumes of their cells, so the initial density field is
     /// exactly the one asked for, on any layout.
-    pub fn new(geometry: Geometry, domain: Domain, materials: Vec<Material>, numerics: Numerics, particles: Particles) -> Self {
+    pub fn new(
+        geometry: Geometry,
+        domain: Domain,
+        materials: Vec<Material>,
+        numerics: Numerics,
+        particles: Particles,
+    ) -> Self {
         let mut sim = Simulation {
             geometry,
             domain,
@@ -303,6 +314,7 @@ impl Simulation {
         self.domain.build_images(&p.x, &p.y, &w.radius, &mut w.points.images);
         w.points.set_positions(p);
         neighbours::select(&mut w.grid, &w.points.x, &w.points.y, &p.h, &rule, &mut w.list);
+        w.vacuum.find(&w.list, &w.points.x, &w.points.y);
     }
 
     /// Stage 3 (without the EOS): cells at the current positions; geometric density
@@ -311,10 +323,14 @@ impl Simulation {
         let w = &mut self.work;
         let p = &mut self.particles;
         w.points.update_positions(p);
+        w.cut_x.clone_from(&w.points.x);
+        w.cut_y.clone_from(&w.points.y);
+        w.vacuum.append_positions(&p.x, &p.y, &w.points.images, &mut w.cut_x, &mut w.cut_y);
         // The Delaunay neighbours of the current positions, so that the cells agree on
         // every shared face at every stage (the points move within a step).
-        neighbours::delaunay_clip_lists(&w.points.x, &w.points.y, &mut w.list);
-        w.cells.build(&mut w.list, &w.points.x, &w.points.y, &p.h, self.geometry.is_axisymmetric());
+        neighbours::delaunay_clip_lists(&w.cut_x, &w.cut_y, &mut w.list);
+        let pts = CutPoints { x: &w.cut_x, y: &w.cut_y, solid: w.points.len() };
+        w.cells.build(&mut w.list, pts, &p.h, self.geometry.is_axisymmetric());
         let cells = &w.cells;
         (&mut p.rho, &mut p.h, &p.mass).into_par_iter().enumerate().for_each(|(i, (rho, h, &m))| {
             *rho = m / cells.volume[i];
@@ -336,7 +352,10 @@ impl Simulation {
         gas_dynamics::gradients(&w.list, &w.stencils, &mut w.points);
         let set = Settings {
             axisymmetric: self.geometry.is_axisymmetric(),
-            viscosity: Viscosity { linear: self.numerics.viscosity_linear, quadratic: self.numerics.viscosity_quadratic },
+            viscosity: Viscosity {
+                linear: self.numerics.viscosity_linear,
+                quadratic: self.numerics.viscosity_quadratic,
+            },
             second_order: self.numerics.second_order,
             min_pressure: &w.settings_min_pressure,
             mass: &p.mass,
@@ -360,6 +379,7 @@ impl Simulation {
         let choice = timestep::choose(
             &self.particles.h,
             &self.particles.c,
+            &self.particles.e,
             &self.work.rates0,
             &ctl,
             side,
@@ -391,7 +411,10 @@ impl Simulation {
         self.last_dt = Some(choice);
         self.check_health(choice)?;
         let before = self.particles.len();
-        cloud::maintain(&mut self.particles, &self.work.list, &self.numerics.cloud, &mut self.cloud_counts);
+        let (w, rz) = (&self.work, self.geometry.is_axisymmetric());
+        let pts = CutPoints { x: &w.cut_x, y: &w.cut_y, solid: w.points.len() };
+        let behind = |i, h, ex, ey| cells::fraction_behind(i, &w.list, pts, h, rz, (ex, ey));
+        cloud::maintain(&mut self.particles, &w.list, &self.numerics.cloud, &mut self.cloud_counts, behind);
         if self.particles.len() != before {
             // Cells (and so densities) of the changed cloud come with the next step's
             // neighbours; until then keep the EOS consistent with the merged states.
@@ -488,15 +511,18 @@ fn regularise(p: &mut Particles, cells: &Cells) {
 /// instead (the usual dual-energy safeguard).
 fn advance(out: &mut Particles, start: &Particles, end: &Particles, stages: &[&Rates], dt: f64) {
     let w = 1.0 / stages.len() as f64;
-    (&mut out.x, &mut out.y, &mut out.vx, &mut out.vy, &mut out.e).into_par_iter().enumerate().for_each(|(i, (x, y, vx, vy, e))| {
-        let rate = |f: fn(&Rates) -> &Vec<f64>| w * stages.iter().map(|r| f(r)[i]).sum::<f64>();
-        *x = start.x[i] + dt * 0.5 * (start.vx[i] + end.vx[i]);
-        *y = start.y[i] + dt * 0.5 * (start.vy[i] + end.vy[i]);
-        *vx = start.vx[i] + dt * rate(|r| &r.ax);
-        *vy = start.vy[i] + dt * rate(|r| &r.ay);
-        let kinetic = |u: f64, v: f64| 0.5 * (u * u + v * v);
-        let from_total = start.e[i] + kinetic(start.vx[i], start.vy[i]) + dt * rate(|r| &r.de_total) - kinetic(*vx, *vy);
-        let from_internal = start.e[i] + dt * rate(|r| &r.de);
-        *e = if from_total >= 0.5 * from_internal { from_total } else { from_internal };
-    });
+    (&mut out.x, &mut out.y, &mut out.vx, &mut out.vy, &mut out.e).into_par_iter().enumerate().for_each(
+        |(i, (x, y, vx, vy, e))| {
+            let rate = |f: fn(&Rates) -> &Vec<f64>| w * stages.iter().map(|r| f(r)[i]).sum::<f64>();
+            *x = start.x[i] + dt * 0.5 * (start.vx[i] + end.vx[i]);
+            *y = start.y[i] + dt * 0.5 * (start.vy[i] + end.vy[i]);
+            *vx = start.vx[i] + dt * rate(|r| &r.ax);
+            *vy = start.vy[i] + dt * rate(|r| &r.ay);
+            let kinetic = |u: f64, v: f64| 0.5 * (u * u + v * v);
+            let from_total =
+                start.e[i] + kinetic(start.vx[i], start.vy[i]) + dt * rate(|r| &r.de_total) - kinetic(*vx, *vy);
+            let from_internal = start.e[i] + dt * rate(|r| &r.de);
+            *e = if from_total >= 0.5 * from_internal { from_total } else { from_internal };
+        },
+    );
 }

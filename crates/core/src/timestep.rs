@@ -4,6 +4,9 @@
 //!   particle's pairs (the signal speed of the pair viscosity);
 //! - volume: `Δt ≤ f_V / |div_i|`, no particle changes its volume by more than `f_V`
 //!   in a step;
+//! - energy: `Δt ≤ ½ e_i / (−de_i/dt)` where the internal energy falls, so that none
+//!   loses more than half of it in one step (cold matter at a hot interface or in a
+//!   strong expansion would otherwise overshoot to negative energy);
 //! - sides: `Δt ≤ ½ d_i / w_n`, no particle runs more than half way to a wall or the
 //!   axis in one step (`d_i` its distance to the side, `w_n` its speed towards it);
 //! - growth: `Δt ≤ g Δt_prev`, so that the step rises smoothly after a collapse;
@@ -20,6 +23,7 @@ use serde::{Deserialize, Serialize};
 pub enum Limit {
     Courant,
     Volume,
+    Energy,
     Side,
     Growth,
     Output,
@@ -30,6 +34,7 @@ impl Limit {
         match self {
             Limit::Courant => "courant",
             Limit::Volume => "volume",
+            Limit::Energy => "energy",
             Limit::Side => "side",
             Limit::Growth => "growth",
             Limit::Output => "output",
@@ -41,7 +46,7 @@ impl Limit {
 pub struct Choice {
     pub dt: f64,
     pub limit: Limit,
-    /// The particle that set a Courant or volume limit.
+    /// The particle that set a Courant, volume, energy or side limit.
     pub particle: Option<usize>,
 }
 
@@ -75,25 +80,30 @@ pub fn side_limit(domain: &Domain, x: &[f64], y: &[f64], vx: &[f64], vy: &[f64])
 /// The step from the rates at the start of the step; `until` is the time left to the
 /// next stop (output or end); `side` is [`side_limit`].
 #[allow(clippy::too_many_arguments)]
-pub fn choose(h: &[f64], c: &[f64], rates: &Rates, ctl: &Controls, side: Option<(f64, usize)>, prev: Option<f64>, until: f64) -> Choice {
-    // (dt, limit code, particle) minimised with ties to the lowest index: deterministic.
+pub fn choose(
+    h: &[f64],
+    c: &[f64],
+    e: &[f64],
+    rates: &Rates,
+    ctl: &Controls,
+    side: Option<(f64, usize)>,
+    prev: Option<f64>,
+    until: f64,
+) -> Choice {
+    // (dt, limit, particle) minimised with ties to the lowest index: deterministic.
     let best = (0..h.len())
         .into_par_iter()
         .map(|i| {
-            let courant = ctl.cfl * h[i] / (c[i] + rates.approach[i]);
-            let volume = ctl.max_volume_change / rates.div[i].abs();
-            if volume < courant {
-                (volume, 1u8, i)
-            } else {
-                (courant, 0u8, i)
-            }
+            let courant = (ctl.cfl * h[i] / (c[i] + rates.approach[i]), Limit::Courant, i);
+            let volume = (ctl.max_volume_change / rates.div[i].abs(), Limit::Volume, i);
+            let energy = (if rates.de[i] < 0.0 { 0.5 * e[i] / -rates.de[i] } else { f64::INFINITY }, Limit::Energy, i);
+            [volume, energy].into_iter().fold(courant, |a, b| if b.0 < a.0 { b } else { a })
         })
-        .reduce(|| (f64::INFINITY, 0, usize::MAX), |a, b| if b.0 < a.0 || (b.0 == a.0 && b.2 < a.2) { b } else { a });
-    let mut choice = Choice {
-        dt: best.0,
-        limit: if best.1 == 1 { Limit::Volume } else { Limit::Courant },
-        particle: (best.2 != usize::MAX).then_some(best.2),
-    };
+        .reduce(
+            || (f64::INFINITY, Limit::Courant, usize::MAX),
+            |a, b| if b.0 < a.0 || (b.0 == a.0 && b.2 < a.2) { b } else { a },
+        );
+    let mut choice = Choice { dt: best.0, limit: best.1, particle: (best.2 != usize::MAX).then_some(best.2) };
     if let Some((dt, i)) = side {
         if dt < choice.dt {
             choice = Choice { dt, limit: Limit::Side, particle: Some(i) };
@@ -123,12 +133,25 @@ mod tests {
         r.resize(3);
         r.div = vec![0.0, 0.0, -100.0];
         let ctl = Controls { cfl: 0.5, max_volume_change: 0.1, growth: 1.1 };
-        let ch = choose(&[1.0, 0.5, 1.0], &[1.0, 1.0, 1.0], &r, &ctl, None, None, 10.0);
+        let e = [1.0; 3];
+        let ch = choose(&[1.0, 0.5, 1.0], &[1.0, 1.0, 1.0], &e, &r, &ctl, None, None, 10.0);
         assert_eq!((ch.limit, ch.particle), (Limit::Volume, Some(2)));
         assert!((ch.dt - 1e-3).abs() < 1e-15);
-        let ch = choose(&[1.0, 0.5, 1.0], &[1.0, 1.0, 1.0], &r, &ctl, None, Some(1e-4), 10.0);
+        r.de = vec![0.0, -1e4, 0.0];
+        let ch = choose(&[1.0, 0.5, 1.0], &[1.0, 1.0, 1.0], &e, &r, &ctl, None, None, 10.0);
+        assert_eq!((ch.limit, ch.particle, ch.dt), (Limit::Energy, Some(1), 0.5e-4));
+        let ch = choose(&[1.0, 0.5, 1.0], &[1.0, 1.0, 1.0], &e, &r, &ctl, None, Some(1e-5), 10.0);
         assert_eq!(ch.limit, Limit::Growth);
-        let ch = choose(&[1.0], &[1.0], &Rates { div: vec![0.0], approach: vec![0.0], ..Default::default() }, &ctl, None, None, 0.2);
+        let ch = choose(
+            &[1.0],
+            &[1.0],
+            &[1.0],
+            &Rates { div: vec![0.0], approach: vec![0.0], de: vec![0.0], ..Default::default() },
+            &ctl,
+            None,
+            None,
+            0.2,
+        );
         assert_eq!((ch.limit, ch.dt), (Limit::Output, 0.2));
     }
 }

@@ -33,6 +33,10 @@ use crate::stencil::Stencils;
 use rayon::prelude::*;
 use std::f64::consts::PI;
 
+/// Largest pressure change reconstructed from a particle to a face, in units of the
+/// particle's ρc² (for an ideal gas about 0.4 of its pressure).
+const RECONSTRUCTION: f64 = 0.3;
+
 /// Time derivatives of every real particle.
 #[derive(Clone, Debug, Default)]
 pub struct Rates {
@@ -87,8 +91,10 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
     let n = pts.n_real;
     out.resize(n);
     let g = &pts.grad;
-    (&mut out.ax, &mut out.ay, &mut out.de, &mut out.de_total, &mut out.div, &mut out.approach).into_par_iter().enumerate().for_each(
-        |(i, (ax, ay, de, de_total, div, approach))| {
+    (&mut out.ax, &mut out.ay, &mut out.de, &mut out.de_total, &mut out.div, &mut out.approach)
+        .into_par_iter()
+        .enumerate()
+        .for_each(|(i, (ax, ay, de, de_total, div, approach))| {
             let (xi, yi, vxi, vyi, pi) = (pts.x[i], pts.y[i], pts.vx[i], pts.vy[i], pts.p[i]);
             let (mut fx, mut fy, mut work, mut flux, mut dvol, mut wmax) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0f64);
             for f in cells.faces_of(i) {
@@ -103,8 +109,15 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                 if set.second_order {
                     let half = |gi: f64, gj: f64, di: f64| (0.5 * limited(gi, di), 0.5 * limited(gj, di));
                     let (a, b) = half(g[0][i] * dx + g[1][i] * dy, g[0][j] * dx + g[1][j] * dy, pr - pl);
-                    pl += a;
-                    pr -= b;
+                    // At most RECONSTRUCTION ρc² either way: a cold, thin particle beside
+                    // a steep rise of pressure must not see the neighbour's pressure at its
+                    // own face, or it would do more work than its internal energy holds.
+                    let (si, sj) = (
+                        RECONSTRUCTION * pts.rho[i] * pts.c[i].powi(2),
+                        RECONSTRUCTION * pts.rho[j] * pts.c[j].powi(2),
+                    );
+                    pl += a.clamp(-si, si);
+                    pr -= b.clamp(-sj, sj);
                     let (a, b) = half(g[2][i] * dx + g[3][i] * dy, g[2][j] * dx + g[3][j] * dy, vxr - vxl);
                     vxl += a;
                     vxr -= b;
@@ -137,6 +150,5 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
             *de_total = flux / m;
             *div = dvol / cells.volume[i];
             *approach = wmax;
-        },
-    );
+        });
 }
