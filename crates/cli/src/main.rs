@@ -80,8 +80,11 @@ enum Command {
 
 fn main() {
     let cli = Cli::parse();
-    // Ctrl-C and SIGTERM: finish the step, write a checkpoint, stop cleanly.
-    let _ = ctrlc::set_handler(|| run::STOP.store(true, std::sync::atomic::Ordering::SeqCst));
+    // A run catches Ctrl-C and SIGTERM: it finishes the step, writes a checkpoint and
+    // stops cleanly. Every other command (verify, bench, ...) stops at once as usual.
+    if matches!(cli.command, None | Some(Command::Run { .. })) {
+        let _ = ctrlc::set_handler(|| run::STOP.store(true, std::sync::atomic::Ordering::SeqCst));
+    }
     let verbosity = if cli.quiet {
         Verbosity::Quiet
     } else if cli.verbose {
