@@ -1,10 +1,12 @@
 //! Equations of state: pointwise functions of density and specific internal energy.
 //!
 //! Nothing here knows about particles or neighbours. Each model is one file; [`Eos`]
-//! dispatches. Later models (JWL, polynomial, Mie–Grüneisen, Isenberg–Schuster,
-//! Murnaghan) are added as variants beside the ideal gas.
+//! dispatches. Later models (JWL, Isenberg–Schuster, Murnaghan) are added as variants
+//! beside these.
 
 pub mod ideal_gas;
+pub mod mie_gruneisen;
+pub mod polynomial;
 
 use serde::{Deserialize, Serialize};
 
@@ -13,6 +15,10 @@ use serde::{Deserialize, Serialize};
 pub enum Eos {
     /// `p = (γ−1) ρ E` (spec §2).
     IdealGas { gamma: f64 },
+    /// Mie–Grüneisen on a linear U_s–u_p Hugoniot (spec §3): ρ0 (kg/m³), c0 (m/s), s, Γ0.
+    MieGruneisen { rho0: f64, c0: f64, s: f64, gamma0: f64 },
+    /// The seed's polynomial (12)–(13): ρ0 (kg/m³), k1, k2, k3 (Pa), γ0.
+    Polynomial { rho0: f64, k1: f64, k2: f64, k3: f64, gamma0: f64 },
 }
 
 impl Eos {
@@ -20,6 +26,10 @@ impl Eos {
     pub fn pressure(&self, rho: f64, e: f64) -> f64 {
         match *self {
             Eos::IdealGas { gamma } => ideal_gas::pressure(gamma, rho, e),
+            Eos::MieGruneisen { rho0, c0, s, gamma0 } => mie_gruneisen::pressure(rho0, c0, s, gamma0, rho, e),
+            Eos::Polynomial { rho0, k1, k2, k3, gamma0 } => {
+                polynomial::Coefficients { rho0, k1, k2, k3, gamma0 }.pressure(rho, e)
+            }
         }
     }
 
@@ -27,6 +37,10 @@ impl Eos {
     pub fn sound_speed(&self, rho: f64, e: f64) -> f64 {
         match *self {
             Eos::IdealGas { gamma } => ideal_gas::sound_speed(gamma, rho, e),
+            Eos::MieGruneisen { rho0, c0, s, gamma0 } => mie_gruneisen::sound_speed(rho0, c0, s, gamma0, rho, e),
+            Eos::Polynomial { rho0, k1, k2, k3, gamma0 } => {
+                polynomial::Coefficients { rho0, k1, k2, k3, gamma0 }.sound_speed(rho, e)
+            }
         }
     }
 
@@ -34,6 +48,10 @@ impl Eos {
     pub fn energy_from_pressure(&self, rho: f64, p: f64) -> f64 {
         match *self {
             Eos::IdealGas { gamma } => ideal_gas::energy(gamma, rho, p),
+            Eos::MieGruneisen { rho0, c0, s, gamma0 } => mie_gruneisen::energy(rho0, c0, s, gamma0, rho, p),
+            Eos::Polynomial { rho0, k1, k2, k3, gamma0 } => {
+                polynomial::Coefficients { rho0, k1, k2, k3, gamma0 }.energy(rho, p)
+            }
         }
     }
 
@@ -42,13 +60,25 @@ impl Eos {
     pub fn shock_slope(&self) -> f64 {
         match *self {
             Eos::IdealGas { gamma } => 0.5 * (gamma + 1.0),
+            Eos::MieGruneisen { s, .. } => s,
+            Eos::Polynomial { k1, k2, .. } => 0.5 * k2 / k1,
         }
     }
 
-    /// Lowest pressure the material can carry (Pa): 0 for a gas, which cannot pull.
+    /// Lowest pressure the material can carry (Pa): 0 for a gas, which cannot pull; a
+    /// solid takes any tension (spall is the crack model's business).
     pub fn min_pressure(&self) -> f64 {
         match *self {
             Eos::IdealGas { .. } => 0.0,
+            Eos::MieGruneisen { .. } | Eos::Polynomial { .. } => f64::NEG_INFINITY,
+        }
+    }
+
+    /// Reference (zero-pressure) density of a solid (kg/m³); none for a gas.
+    pub fn reference_density(&self) -> Option<f64> {
+        match *self {
+            Eos::IdealGas { .. } => None,
+            Eos::MieGruneisen { rho0, .. } | Eos::Polynomial { rho0, .. } => Some(rho0),
         }
     }
 
@@ -61,6 +91,35 @@ impl Eos {
                 }
                 Ok(())
             }
+            Eos::MieGruneisen { rho0, c0, s, gamma0 } => {
+                positive("rho0", rho0)?;
+                positive("c0", c0)?;
+                not_negative("s", s)?;
+                not_negative("gamma0", gamma0)
+            }
+            Eos::Polynomial { rho0, k1, k2, k3, gamma0 } => {
+                positive("rho0", rho0)?;
+                positive("k1", k1)?;
+                not_negative("k2", k2)?;
+                not_negative("k3", k3)?;
+                not_negative("gamma0", gamma0)
+            }
         }
+    }
+}
+
+fn positive(name: &str, v: f64) -> Result<(), String> {
+    if v > 0.0 && v.is_finite() {
+        Ok(())
+    } else {
+        Err(format!("{name} must be a number > 0, got {v}"))
+    }
+}
+
+fn not_negative(name: &str, v: f64) -> Result<(), String> {
+    if v >= 0.0 && v.is_finite() {
+        Ok(())
+    } else {
+        Err(format!("{name} must be a number >= 0, got {v}"))
     }
 }

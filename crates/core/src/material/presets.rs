@@ -77,6 +77,8 @@ impl Preset {
 pub fn eos_kind(eos: &Eos) -> &'static str {
     match eos {
         Eos::IdealGas { .. } => "ideal_gas",
+        Eos::MieGruneisen { .. } => "mie_gruneisen",
+        Eos::Polynomial { .. } => "polynomial",
     }
 }
 
@@ -270,8 +272,8 @@ mod tests {
             assert_eq!(p.parameter("reference density").map(|q| q.value), Some(p.reference_density));
             assert_eq!(p.parameter("reference pressure").map(|q| q.value), Some(p.reference_pressure));
             assert_eq!(p.parameter("reference temperature").map(|q| q.value), Some(p.reference_temperature));
-            match p.eos {
-                Eos::IdealGas { gamma } => assert_eq!(p.parameter("gamma").map(|q| q.value), Some(gamma)),
+            if let Eos::IdealGas { gamma } = p.eos {
+                assert_eq!(p.parameter("gamma").map(|q| q.value), Some(gamma));
             }
         }
     }
@@ -299,6 +301,7 @@ mod tests {
     fn the_gamma_values_are_the_tabulated_ones() {
         let gamma = |name: &str| match preset(name).unwrap().eos {
             Eos::IdealGas { gamma } => gamma,
+            _ => f64::NAN,
         };
         assert_eq!(gamma("air"), 1.4);
         assert_eq!(gamma("nitrogen"), 1.4);
