@@ -111,19 +111,37 @@ eos = {{ type = "ideal_gas", gamma = 1.4 }}
     )
 }
 
-/// A body of the slab problems: gas at rest filling x in [x0, x1].
-fn slab_body(name: &str, x0: f64, x1: f64, density: f64, pressure: f64, per_length: usize) -> String {
-    let s = 1.0 / per_length as f64;
-    let ly = 4.0 * s;
-    format!(
-        r#"[[body]]
+/// A body of the slab problems, 4 rows of spacing `s` high: material `material`
+/// filling x in [x0, x1] with the given density, pressure and velocity.
+struct SlabBody<'a> {
+    name: &'a str,
+    material: &'a str,
+    x: [f64; 2],
+    density: f64,
+    pressure: f64,
+    velocity: [f64; 2],
+}
+
+impl SlabBody<'_> {
+    fn text(&self, s: f64) -> String {
+        let SlabBody { name, material, x: [x0, x1], density, pressure, velocity: [vx, vy] } = *self;
+        let ly = 4.0 * s;
+        format!(
+            r#"[[body]]
 name = "{name}"
-material = "gas"
+material = "{material}"
 shape = {{ type = "rectangle", min = [{x0}, 0.0], max = [{x1}, {ly}] }}
 lattice = {{ type = "square", spacing = {s} }}
-state = {{ density = {density}, pressure = {pressure}, velocity = [0.0, 0.0] }}
+state = {{ density = {density}, pressure = {pressure}, velocity = [{vx}, {vy}] }}
 "#
-    )
+        )
+    }
+}
+
+/// Gas at rest filling x in [x0, x1] (the gas slab problems).
+fn slab_body(name: &str, x0: f64, x1: f64, density: f64, pressure: f64, per_length: usize) -> String {
+    SlabBody { name, material: "gas", x: [x0, x1], density, pressure, velocity: [0.0, 0.0] }
+        .text(1.0 / per_length as f64)
 }
 
 pub fn sod_text(per_length: usize) -> String {
@@ -362,5 +380,196 @@ pub fn vacuum(per_length: usize, split_ratio: f64) -> Result<VacuumResult> {
         inserted: sim.cloud_counts.inserted,
         removed: sim.cloud_counts.removed,
         profile,
+    })
+}
+
+/// OFHC copper as the solid verification problems use it: Mie–Grüneisen EOS and
+/// Steinberg–Guinan strength with Steinberg's (1996) parameters (`shared/data/materials.md`);
+/// specific heat: c_p at 300 K (CRC Handbook, 385 J/(kg K)) standing in for c_v.
+pub const COPPER: &str = r#"[[material]]
+name = "copper"
+eos = { type = "mie_gruneisen", rho0 = 8930.0, c0 = 3940.0, s = 1.489, gamma0 = 2.02 }
+strength = { type = "steinberg_guinan", shear_modulus = 47.7e9, yield_stress = 0.12e9, max_yield_stress = 0.64e9, beta = 36.0, n = 0.45, pressure_coefficient = 2.83e-11, temperature_coefficient = 3.77e-4, melt_temperature = 1790.0, gamma0 = 2.02, melt_a = 1.5 }
+specific_heat = 385.0
+"#;
+
+/// Al 6061-T6 likewise (Steinberg 1996, `shared/data/materials.md`; c_p of aluminium at
+/// 300 K, CRC Handbook, 897 J/(kg K)).
+pub const ALUMINIUM: &str = r#"[[material]]
+name = "aluminium"
+eos = { type = "mie_gruneisen", rho0 = 2703.0, c0 = 5240.0, s = 1.40, gamma0 = 1.97 }
+strength = { type = "steinberg_guinan", shear_modulus = 27.6e9, yield_stress = 0.29e9, max_yield_stress = 0.68e9, beta = 125.0, n = 0.10, pressure_coefficient = 6.52e-11, temperature_coefficient = 6.16e-4, melt_temperature = 1220.0, gamma0 = 1.97, melt_a = 1.5 }
+specific_heat = 897.0
+"#;
+
+/// Linear Us–up Hugoniot of a plate material: ρ0 (kg/m³), c0 (m/s), s.
+#[derive(Clone, Copy, Debug)]
+pub struct Hugoniot {
+    pub rho0: f64,
+    pub c0: f64,
+    pub s: f64,
+}
+
+impl Hugoniot {
+    pub const COPPER: Hugoniot = Hugoniot { rho0: 8930.0, c0: 3940.0, s: 1.489 };
+    pub const ALUMINIUM: Hugoniot = Hugoniot { rho0: 2703.0, c0: 5240.0, s: 1.40 };
+
+    /// Shock pressure (Pa) at particle velocity `up` (m/s).
+    pub fn pressure(&self, up: f64) -> f64 {
+        self.rho0 * (self.c0 + self.s * up) * up
+    }
+}
+
+/// Impedance matching: the particle velocity of the target (at rest) struck by a flyer
+/// at `v`, where both Hugoniots give the same pressure (bisection).
+pub fn impedance_match(flyer: Hugoniot, target: Hugoniot, v: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0, v);
+    for _ in 0..200 {
+        let up = 0.5 * (lo + hi);
+        if target.pressure(up) > flyer.pressure(v - up) {
+            hi = up;
+        } else {
+            lo = up;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+#[derive(Clone, Debug)]
+pub struct WaveResult {
+    pub per_length: usize,
+    /// Measured and exact front speeds (m/s).
+    pub speed: f64,
+    pub exact: f64,
+}
+
+/// Where the velocity component `v` (sorted by x) first crosses `level` going in +x.
+fn crossing(profile: &[(f64, f64)], level: f64) -> f64 {
+    for w in profile.windows(2) {
+        if (w[0].1 - level) * (w[1].1 - level) <= 0.0 && w[0].1 != w[1].1 {
+            return w[0].0 + (level - w[0].1) / (w[1].1 - w[0].1) * (w[1].0 - w[0].0);
+        }
+    }
+    f64::NAN
+}
+
+/// Elastic waves in a copper slab 50 mm long, 4 rows periodic in y, t = 5 µs.
+/// Longitudinal: the slab moves at −1 m/s onto a rigid wall at x = 0; the compression
+/// front (half the velocity jump) runs at `c_L = √(c0² + 4G/(3ρ0))`. Shear: the halves
+/// move at ±0.5 m/s along y; the two shear fronts run apart at `c_s = √(G/ρ0)`.
+pub fn elastic_wave(per_length: usize, shear: bool) -> Result<WaveResult> {
+    let s = 0.05 / per_length as f64;
+    let ly = 4.0 * s;
+    let end = 5e-6;
+    let body = |name, x0, x1, velocity| {
+        SlabBody { name, material: "copper", x: [x0, x1], density: 8930.0, pressure: 0.0, velocity }.text(s)
+    };
+    let bodies = if shear {
+        body("left", 0.0, 0.025, [0.0, 0.5]) + &body("right", 0.025, 0.05, [0.0, -0.5])
+    } else {
+        body("slab", 0.0, 0.05, [-1.0, 0.0])
+    };
+    let text = format!(
+        r#"# Elastic wave in a copper slab.
+[run]
+name = "elastic_wave"
+geometry = "planar"
+end_time = {end}
+[domain]
+min = [0.0, 0.0]
+max = [0.05, {ly}]
+xmin = "wall"
+xmax = "free"
+ymin = "periodic"
+ymax = "periodic"
+{COPPER}{bodies}"#
+    );
+    let scenario = Scenario::parse(&text, "elastic_wave.toml").map_err(|e| anyhow!("{e}"))?;
+    let mut sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
+    // The front at half time and at the end: the speed is their difference over the
+    // time between, free of where the front formed.
+    let mut fronts = Vec::new();
+    for stop in [0.5 * end, end] {
+        while sim.time < stop {
+            sim.step(stop).map_err(|e| anyhow!("elastic wave: {e}"))?;
+        }
+        let p = &sim.particles;
+        let mut prof: Vec<(f64, f64)> = (0..p.len()).map(|i| (p.x[i], if shear { p.vy[i] } else { p.vx[i] })).collect();
+        prof.sort_by(|a, b| a.0.total_cmp(&b.0));
+        // Shear: the front running into the left half, where v_y crosses 0.25 m/s;
+        // longitudinal: where v_x crosses −0.5 m/s.
+        fronts.push(if shear { -crossing(&prof, 0.25) } else { crossing(&prof, -0.5) });
+    }
+    let (rho0, c0, g) = (8930.0f64, 3940.0f64, 47.7e9f64);
+    let exact = if shear { (g / rho0).sqrt() } else { (c0 * c0 + 4.0 * g / (3.0 * rho0)).sqrt() };
+    Ok(WaveResult { per_length, speed: (fronts[1] - fronts[0]) / (0.5 * end), exact })
+}
+
+#[derive(Clone, Debug)]
+pub struct ImpactResult {
+    pub per_length: usize,
+    /// Mean particle velocity (m/s) and pressure (Pa) of the shocked material.
+    pub particle_velocity: f64,
+    pub pressure: f64,
+    /// Particle velocity and pressure of the Hugoniot (hydrodynamic, linear Us–up).
+    pub exact_velocity: f64,
+    pub exact_pressure: f64,
+}
+
+/// Plate impact: a 5 mm copper flyer at 500 m/s onto a 10 mm target at rest, copper
+/// (symmetric: the shocked material moves at 250 m/s) or aluminium (impedance
+/// matching); planar slab, 4 rows periodic in y, free ends, t = 1 µs. The shocked
+/// pressure is the target's Hugoniot's, `ρ0 U_s u_p` with `U_s = c0 + s u_p`. Sampled
+/// in the target within 1.5 mm of the impact plane (which moves at u_p).
+pub fn plate_impact(per_mm: usize, aluminium_target: bool) -> Result<ImpactResult> {
+    let (target, target_text) =
+        if aluminium_target { (Hugoniot::ALUMINIUM, ALUMINIUM) } else { (Hugoniot::COPPER, "") };
+    let up = impedance_match(Hugoniot::COPPER, target, 500.0);
+    let target_name = if aluminium_target { "aluminium" } else { "copper" };
+    let s = 1e-3 / per_mm as f64;
+    let ly = 4.0 * s;
+    let text = format!(
+        r#"# Plate impact: a copper flyer at 500 m/s.
+[run]
+name = "plate_impact"
+geometry = "planar"
+end_time = 1e-6
+[domain]
+min = [-0.006, 0.0]
+max = [0.012, {ly}]
+ymin = "periodic"
+ymax = "periodic"
+{COPPER}{target_text}{flyer}{target_body}"#,
+        flyer = SlabBody {
+            name: "flyer",
+            material: "copper",
+            x: [-0.005, 0.0],
+            density: 8930.0,
+            pressure: 0.0,
+            velocity: [500.0, 0.0]
+        }
+        .text(s),
+        target_body = SlabBody {
+            name: "target",
+            material: target_name,
+            x: [0.0, 0.01],
+            density: target.rho0,
+            pressure: 0.0,
+            velocity: [0.0, 0.0]
+        }
+        .text(s),
+    );
+    let (sim, _) = run_text(&text, "plate_impact.toml")?;
+    let p = &sim.particles;
+    let plane = up * 1e-6;
+    let near: Vec<usize> = (0..p.len()).filter(|&i| p.x[i] > plane && p.x[i] - plane < 1.5e-3).collect();
+    let w: f64 = near.iter().map(|&i| p.mass[i]).sum();
+    let mean = |f: &dyn Fn(usize) -> f64| near.iter().map(|&i| p.mass[i] * f(i)).sum::<f64>() / w;
+    Ok(ImpactResult {
+        per_length: per_mm,
+        particle_velocity: mean(&|i| p.vx[i]),
+        pressure: mean(&|i| p.p[i]),
+        exact_velocity: up,
+        exact_pressure: target.pressure(up),
     })
 }

@@ -84,3 +84,42 @@ fn vacuum_expansion_with_insertion_keeps_its_accuracy() {
     assert!(split.energy_drift.abs() < 1e-4, "energy drift {}", split.energy_drift);
     assert!(split.l1_rho <= 1.5 * plain.l1_rho, "L1 {} with insertion, {} without", split.l1_rho, plain.l1_rho);
 }
+
+#[test]
+fn elastic_longitudinal_wave_speed_within_one_percent() {
+    // Copper, uniaxial strain, 100 particles over 50 mm: c_L = √(c0² + 4G/(3ρ0)) = 4758.7 m/s
+    // (measured −0.87 %).
+    let r = verification::elastic_wave(100, false).expect("runs");
+    assert!((r.speed / r.exact - 1.0).abs() < 0.01, "c_L {} vs {}", r.speed, r.exact);
+}
+
+#[test]
+fn elastic_shear_wave_speed_within_one_percent() {
+    // Copper, 400 particles over 50 mm: c_s = √(G/ρ0) = 2311.2 m/s (measured −0.73 %;
+    // −1.9 % and −1.15 % at 100 and 200: the shear front converges at first order).
+    let r = verification::elastic_wave(400, true).expect("runs");
+    assert!((r.speed / r.exact - 1.0).abs() < 0.01, "c_s {} vs {}", r.speed, r.exact);
+}
+
+#[test]
+fn symmetric_copper_plate_impact_matches_the_hugoniot() {
+    // Cu on Cu at 500 m/s: u_p = 250 m/s within 1 % (measured 249.9), pressure within 3 %
+    // of ρ0 (c0 + s u_p) u_p = 9.627 GPa (measured +0.49 %, the strength's share).
+    let r = verification::plate_impact(10, false).expect("runs");
+    assert!((r.particle_velocity / r.exact_velocity - 1.0).abs() < 0.01, "u_p {}", r.particle_velocity);
+    assert!((r.pressure / r.exact_pressure - 1.0).abs() < 0.03, "p {} vs {}", r.pressure, r.exact_pressure);
+}
+
+#[test]
+fn copper_onto_aluminium_matches_impedance_matching() {
+    // Cu at 500 m/s onto Al 6061: impedance matching gives u_p = 352.8 m/s and
+    // 5.468 GPa; both within 3 % (measured −0.44 % and −0.97 %).
+    let r = verification::plate_impact(10, true).expect("runs");
+    assert!(
+        (r.particle_velocity / r.exact_velocity - 1.0).abs() < 0.03,
+        "u_p {} vs {}",
+        r.particle_velocity,
+        r.exact_velocity
+    );
+    assert!((r.pressure / r.exact_pressure - 1.0).abs() < 0.03, "p {} vs {}", r.pressure, r.exact_pressure);
+}

@@ -7,7 +7,7 @@
 //! the side see the reflecting condition (`u → −u` on the axis). Periodic sides copy
 //! particles across by the period. Corners get images of images. Free sides add nothing
 //! here: free surfaces are found from empty neighbour sectors and get their own
-//! zero-pressure fictitious points (see [`crate::physics::gas_dynamics`]).
+//! zero-pressure fictitious points (see [`crate::physics::continuum`]).
 //!
 //! An image is the affine map `x' = s ∘ x + t` (s = ±1 per component) of its source;
 //! velocities map as `v' = s ∘ v`, gradients of scalars as `s ∘ ∇f`, and gradients of

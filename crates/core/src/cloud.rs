@@ -65,6 +65,8 @@ pub fn merged(a: ParticleInit, b: ParticleInit) -> ParticleInit {
         rho: m / volume,
         e: (a.mass * a.e + b.mass * b.e + lost) / m,
         h: (a.h * a.h + b.h * b.h).sqrt(),
+        stress: std::array::from_fn(|k| (a.mass * a.stress[k] + b.mass * b.stress[k]) / m),
+        eps_p: (a.mass * a.eps_p + b.mass * b.eps_p) / m,
     }
 }
 
@@ -140,7 +142,7 @@ pub fn maintain(
         if crowded || detached {
             let q = merged(p.get(j), p.get(i));
             let h0 = (p.h0[i].powi(2) + p.h0[j].powi(2)).sqrt();
-            set(p, j, q);
+            p.set(j, q);
             p.h0[j] = h0;
             remove[i] = true;
             touched[i] = true;
@@ -161,7 +163,7 @@ pub fn maintain(
                 // The halves start afresh: each splits again only once it has spread by
                 // another factor split_ratio.
                 let h0 = a.h;
-                set(p, i, a);
+                p.set(i, a);
                 p.h0[i] = h0;
                 p.push(b);
                 *p.h0.last_mut().expect("just pushed") = h0;
@@ -171,24 +173,12 @@ pub fn maintain(
     }
 }
 
-fn set(p: &mut Particles, i: usize, q: ParticleInit) {
-    p.material[i] = q.material;
-    p.mass[i] = q.mass;
-    p.x[i] = q.x;
-    p.y[i] = q.y;
-    p.vx[i] = q.vx;
-    p.vy[i] = q.vy;
-    p.rho[i] = q.rho;
-    p.e[i] = q.e;
-    p.h[i] = q.h;
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn q(x: f64, vx: f64, m: f64, e: f64) -> ParticleInit {
-        ParticleInit { material: 0, mass: m, x, y: 0.5 * x, vx, vy: -vx, rho: 2.0 * m, e, h: 0.1 }
+        ParticleInit { material: 0, mass: m, x, y: 0.5 * x, vx, vy: -vx, rho: 2.0 * m, e, h: 0.1, ..Default::default() }
     }
 
     fn totals(ps: &[ParticleInit]) -> [f64; 5] {

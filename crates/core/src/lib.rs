@@ -15,6 +15,7 @@ pub mod particles;
 pub mod physics;
 pub mod simulation;
 pub mod stencil;
+pub mod strength;
 pub mod surface;
 pub mod timestep;
 

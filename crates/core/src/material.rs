@@ -1,5 +1,7 @@
-//! A material: a name and its constitutive models (only an EOS for gases so far; the
-//! strength, damage and burn models of later issues attach here).
+//! A material: a name and its constitutive models: an EOS, a strength model with the
+//! viscosity of its plastic flow, and the specific heat that gives the temperature
+//! `T = 300 K + E/c_v` (E measured from the reference state at 300 K, cold energy
+//! neglected: spec §3's first approximation). Damage and burn models attach here.
 //!
 //! [`presets`] is the material library: named materials with every parameter, its unit
 //! and where the value comes from (`hefp materials` prints them, and a scenario's
@@ -10,10 +12,53 @@ pub mod presets;
 pub use presets::{eos_kind, preset, presets, Parameter, Preset};
 
 use crate::eos::Eos;
+use crate::strength::{Strength, Viscosity};
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Material {
     pub name: String,
     pub eos: Eos,
+    #[serde(default)]
+    pub strength: Strength,
+    /// Viscosity of the plastic flow; none: rate-independent plasticity.
+    #[serde(default)]
+    pub viscosity: Option<Viscosity>,
+    /// Specific heat at constant volume (J/(kg K)); needed by temperature-dependent models.
+    #[serde(default)]
+    pub specific_heat: Option<f64>,
+}
+
+/// Temperature of the reference state (K).
+pub const ROOM_TEMPERATURE: f64 = 300.0;
+
+impl Material {
+    /// A fluid: an EOS alone.
+    pub fn fluid(name: impl Into<String>, eos: Eos) -> Self {
+        Material { name: name.into(), eos, strength: Strength::None, viscosity: None, specific_heat: None }
+    }
+
+    /// Temperature (K) at specific internal energy `e` (J/kg); room temperature
+    /// without a specific heat.
+    pub fn temperature(&self, e: f64) -> f64 {
+        self.specific_heat.map_or(ROOM_TEMPERATURE, |cv| ROOM_TEMPERATURE + e / cv)
+    }
+
+    /// Checks every model's parameters; the message names the offending one.
+    pub fn validate(&self) -> Result<(), String> {
+        self.eos.validate()?;
+        self.strength.validate()?;
+        if let Some(v) = self.viscosity {
+            if !(v.eta0 > 0.0 && v.eta0.is_finite() && v.t0 >= 0.0 && v.t0.is_finite()) {
+                return Err(format!("viscosity needs eta0 > 0 and t0 >= 0, got {} and {}", v.eta0, v.t0));
+            }
+        }
+        match self.specific_heat {
+            Some(cv) if !(cv > 0.0 && cv.is_finite()) => Err(format!("specific_heat must be a number > 0, got {cv}")),
+            None if self.strength.needs_temperature() => {
+                Err("this strength model needs a specific_heat (J/(kg K))".into())
+            }
+            _ => Ok(()),
+        }
+    }
 }

@@ -3,8 +3,11 @@
 //! Every particle carries: a stable id, material id, mass `m` (kg/m planar, kg per ring
 //! in RZ, see [`crate::geometry`]), position `(x, y)` (m; `(r, z)` in RZ), velocity
 //! `(vx, vy)` (m/s), density ρ (kg/m³), specific internal energy E (J/kg), pressure p
-//! (Pa), sound speed c (m/s), local spacing h (m; the square root of the particle's
-//! in-plane area) and its initial spacing `h0`.
+//! (Pa), sound speed c (m/s; the longitudinal speed in a solid), local spacing h (m; the
+//! square root of the particle's in-plane area) and its initial spacing `h0`; solids
+//! also the stress deviator `S_xx, S_yy, S_xy, S_θθ` (Pa; θθ the hoop component in RZ,
+//! the out-of-plane one in planar strain), the equivalent plastic strain ε^p, the shear
+//! modulus μ (Pa) and the temperature T (K).
 //!
 //! Fields are added in one place: the list in [`Particles::scalar_fields_mut`] drives
 //! copying, removal and reordering, so a new field (stress, crack volume, B_φ, T_e, …)
@@ -27,12 +30,20 @@ pub struct Particles {
     pub c: Vec<f64>,
     pub h: Vec<f64>,
     pub h0: Vec<f64>,
+    pub sxx: Vec<f64>,
+    pub syy: Vec<f64>,
+    pub sxy: Vec<f64>,
+    pub sqq: Vec<f64>,
+    pub eps_p: Vec<f64>,
+    /// Shear modulus (Pa) and temperature (K), set with the EOS.
+    pub shear: Vec<f64>,
+    pub temperature: Vec<f64>,
     /// Next id to hand out on insertion.
     pub next_id: u64,
 }
 
 /// The state of one particle, for building and for insertion.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ParticleInit {
     pub material: u16,
     pub mass: f64,
@@ -43,6 +54,9 @@ pub struct ParticleInit {
     pub rho: f64,
     pub e: f64,
     pub h: f64,
+    /// Stress deviator `[S_xx, S_yy, S_xy, S_θθ]` (Pa).
+    pub stress: [f64; 4],
+    pub eps_p: f64,
 }
 
 impl Particles {
@@ -70,6 +84,13 @@ impl Particles {
         self.c.push(0.0);
         self.h.push(q.h);
         self.h0.push(q.h);
+        self.sxx.push(q.stress[0]);
+        self.syy.push(q.stress[1]);
+        self.sxy.push(q.stress[2]);
+        self.sqq.push(q.stress[3]);
+        self.eps_p.push(q.eps_p);
+        self.shear.push(0.0);
+        self.temperature.push(0.0);
     }
 
     pub fn get(&self, i: usize) -> ParticleInit {
@@ -83,11 +104,28 @@ impl Particles {
             rho: self.rho[i],
             e: self.e[i],
             h: self.h[i],
+            stress: [self.sxx[i], self.syy[i], self.sxy[i], self.sqq[i]],
+            eps_p: self.eps_p[i],
         }
     }
 
+    /// Overwrites particle i with `q` (its id and its h0 stay).
+    pub fn set(&mut self, i: usize, q: ParticleInit) {
+        self.material[i] = q.material;
+        self.mass[i] = q.mass;
+        self.x[i] = q.x;
+        self.y[i] = q.y;
+        self.vx[i] = q.vx;
+        self.vy[i] = q.vy;
+        self.rho[i] = q.rho;
+        self.e[i] = q.e;
+        self.h[i] = q.h;
+        [self.sxx[i], self.syy[i], self.sxy[i], self.sqq[i]] = q.stress;
+        self.eps_p[i] = q.eps_p;
+    }
+
     /// Every f64 field, so that bulk operations treat them all alike.
-    fn scalar_fields_mut(&mut self) -> [&mut Vec<f64>; 11] {
+    fn scalar_fields_mut(&mut self) -> [&mut Vec<f64>; 18] {
         [
             &mut self.mass,
             &mut self.x,
@@ -100,6 +138,13 @@ impl Particles {
             &mut self.c,
             &mut self.h,
             &mut self.h0,
+            &mut self.sxx,
+            &mut self.syy,
+            &mut self.sxy,
+            &mut self.sqq,
+            &mut self.eps_p,
+            &mut self.shear,
+            &mut self.temperature,
         ]
     }
 
@@ -134,7 +179,18 @@ mod tests {
     use super::*;
 
     fn init(x: f64) -> ParticleInit {
-        ParticleInit { material: 0, mass: 1.0, x, y: 0.0, vx: 0.0, vy: 0.0, rho: 1.0, e: 1.0, h: 0.1 }
+        ParticleInit {
+            material: 0,
+            mass: 1.0,
+            x,
+            y: 0.0,
+            vx: 0.0,
+            vy: 0.0,
+            rho: 1.0,
+            e: 1.0,
+            h: 0.1,
+            ..Default::default()
+        }
     }
 
     #[test]

@@ -6,7 +6,7 @@
 //!   2. neighbours: cell list, sector rule, stencil widening     (neighbours)
 //!   3. Delaunay neighbours, cells, ρ = m/V and spacing, EOS     (cells, eos)
 //!   4. least-squares coefficients ψ and gradients                (stencil)
-//!   5. rates at tⁿ: face interface states → dw/dt, dE/dt         (physics::gas_dynamics)
+//!   5. rates at tⁿ: face interface states → dw/dt, dE/dt         (physics::continuum)
 //!   6. time step from every limit                                (timestep)
 //!   7. predictor to tⁿ⁺¹ (Euler); steps 3–5 again at the predictor (same
 //!      stencils, new Delaunay neighbours)
@@ -22,10 +22,11 @@ use crate::geometry::Geometry;
 use crate::material::Material;
 use crate::neighbours::{self, CellGrid, NeighbourList, SelectionRule, MAX_NEIGHBOURS};
 use crate::particles::Particles;
-use crate::physics::gas_dynamics::{self, Rates, Settings};
+use crate::physics::continuum::{self, Rates, Settings};
 use crate::physics::pair_flux::Viscosity;
 use crate::physics::points::Points;
 use crate::stencil::Stencils;
+use crate::strength::{plasticity, LocalState};
 use crate::surface::VacuumPoints;
 use crate::timestep::{self, Choice, Controls, Limit};
 use rayon::prelude::*;
@@ -194,6 +195,8 @@ struct Workspace {
     radius: Vec<f64>,
     saved: Particles,
     settings_min_pressure: Vec<f64>,
+    /// Whether each particle is a gas (its internal energy must stay positive).
+    gas: Vec<bool>,
 }
 
 #[derive(Clone, Debug)]
@@ -286,14 +289,32 @@ impl Simulation {
     }
 
     /// Pressure and sound speed of every particle from its density and energy.
+    /// Pressure, temperature and shear modulus of every particle from its density,
+    /// energy and plastic strain; the sound speed is the longitudinal one,
+    /// `c² = c_b² + 4μ/(3ρ)`, in a solid.
     pub fn update_eos(&mut self) {
         let p = &mut self.particles;
         let mats = &self.materials;
-        (&mut p.p, &mut p.c, &p.rho, &p.e, &p.material).into_par_iter().for_each(|(p, c, &rho, &e, &m)| {
-            let eos = &mats[m as usize].eos;
-            *p = eos.pressure(rho, e);
-            *c = eos.sound_speed(rho, e);
-        });
+        (&mut p.p, &mut p.c, &mut p.shear, &mut p.temperature, &p.rho, &p.e, &p.eps_p, &p.material)
+            .into_par_iter()
+            .for_each(|(p, c, shear, temperature, &rho, &e, &eps_p, &m)| {
+                let mat = &mats[m as usize];
+                *p = mat.eos.pressure(rho, e);
+                *temperature = mat.temperature(e);
+                let cb = mat.eos.sound_speed(rho, e);
+                *shear = if mat.strength.is_none() {
+                    0.0
+                } else {
+                    let eta = mat.eos.reference_density().map_or(1.0, |rho0| rho / rho0);
+                    mat.strength.shear_modulus(&LocalState {
+                        eta,
+                        pressure: *p,
+                        temperature: *temperature,
+                        plastic_strain: eps_p,
+                    })
+                };
+                *c = (cb * cb + 4.0 * *shear / (3.0 * rho)).sqrt();
+            });
     }
 
     fn rule(&self) -> SelectionRule {
@@ -346,10 +367,12 @@ impl Simulation {
         let p = &self.particles;
         w.settings_min_pressure.clear();
         w.settings_min_pressure.extend(p.material.iter().map(|&m| self.materials[m as usize].eos.min_pressure()));
+        w.gas.clear();
+        w.gas.extend(p.material.iter().map(|&m| self.materials[m as usize].eos.reference_density().is_none()));
         w.stencils.build(&w.list, &w.points.x, &w.points.y);
         self.degenerate_stencils = w.stencils.degenerate.iter().filter(|&&d| d).count();
         w.points.update_states(p, &self.materials);
-        gas_dynamics::gradients(&w.list, &w.stencils, &mut w.points);
+        continuum::gradients(&w.list, &w.stencils, &mut w.points);
         let set = Settings {
             axisymmetric: self.geometry.is_axisymmetric(),
             viscosity: Viscosity {
@@ -359,9 +382,11 @@ impl Simulation {
             second_order: self.numerics.second_order,
             min_pressure: &w.settings_min_pressure,
             mass: &p.mass,
+            shear: &p.shear,
+            sqq: &p.sqq,
         };
         let out = if second { &mut w.rates1 } else { &mut w.rates0 };
-        gas_dynamics::rates(&w.cells, &w.points, &set, out);
+        continuum::rates(&w.cells, &w.points, &set, out);
     }
 
     /// Advances by one step, landing exactly on `t_stop` if it comes first.
@@ -380,6 +405,7 @@ impl Simulation {
             &self.particles.h,
             &self.particles.c,
             &self.particles.e,
+            &self.work.gas,
             &self.work.rates0,
             &ctl,
             side,
@@ -391,11 +417,13 @@ impl Simulation {
         // Predictor.
         self.work.saved.clone_from(&self.particles);
         advance(&mut self.particles, &self.work.saved, &self.work.saved, &[&self.work.rates0], dt);
+        relax_stress(&mut self.particles, &self.work.saved, &self.materials, dt);
         self.evaluate(true);
         // Corrector: Heun's mean of the two rates, from the saved start.
         let predicted = std::mem::take(&mut self.particles);
         self.particles = self.work.saved.clone();
         advance(&mut self.particles, &self.work.saved, &predicted, &[&self.work.rates0, &self.work.rates1], dt);
+        relax_stress(&mut self.particles, &self.work.saved, &self.materials, dt);
         self.work.saved = predicted;
         regularise(&mut self.particles, &self.work.cells);
 
@@ -449,7 +477,7 @@ impl Simulation {
         let p = &self.particles;
         let bad = (0..p.len()).into_par_iter().find_first(|&i| {
             let finite = [p.x[i], p.y[i], p.vx[i], p.vy[i], p.rho[i], p.e[i], p.p[i]].iter().all(|v| v.is_finite());
-            !finite || p.rho[i] <= 0.0 || p.e[i] < 0.0
+            !finite || p.rho[i] <= 0.0 || (p.e[i] < 0.0 && !self.is_solid(i))
         });
         let Some(i) = bad else { return Ok(()) };
         let checks: [(&'static str, f64, bool); 7] = [
@@ -458,7 +486,7 @@ impl Simulation {
             ("vx", p.vx[i], p.vx[i].is_finite()),
             ("vy", p.vy[i], p.vy[i].is_finite()),
             ("density", p.rho[i], p.rho[i].is_finite() && p.rho[i] > 0.0),
-            ("specific internal energy", p.e[i], p.e[i].is_finite() && p.e[i] >= 0.0),
+            ("specific internal energy", p.e[i], p.e[i].is_finite() && (p.e[i] >= 0.0 || self.is_solid(i))),
             ("pressure", p.p[i], p.p[i].is_finite()),
         ];
         let (quantity, value, _) = checks.into_iter().find(|c| !c.2).unwrap_or(("state", f64::NAN, false));
@@ -473,6 +501,12 @@ impl Simulation {
             value,
             limit: choice.limit.name(),
         })
+    }
+
+    /// Whether particle i's EOS has a reference state (a solid, whose energy is
+    /// measured from it and may fall below zero in tension), unlike a gas.
+    fn is_solid(&self, i: usize) -> bool {
+        self.materials[self.particles.material[i] as usize].eos.reference_density().is_some()
     }
 
     /// The neighbour lists of the last step (for diagnostics and tests).
@@ -523,6 +557,49 @@ fn advance(out: &mut Particles, start: &Particles, end: &Particles, stages: &[&R
                 start.e[i] + kinetic(start.vx[i], start.vy[i]) + dt * rate(|r| &r.de_total) - kinetic(*vx, *vy);
             let from_internal = start.e[i] + dt * rate(|r| &r.de);
             *e = if from_total >= 0.5 * from_internal { from_total } else { from_internal };
+        },
+    );
+    (&mut out.sxx, &mut out.syy, &mut out.sxy, &mut out.sqq).into_par_iter().enumerate().for_each(
+        |(i, (sxx, syy, sxy, sqq))| {
+            if start.shear[i] > 0.0 {
+                let rate = |k: usize| stages.iter().map(|r| r.ds[i][k]).sum::<f64>() / stages.len() as f64;
+                *sxx = start.sxx[i] + dt * rate(0);
+                *syy = start.syy[i] + dt * rate(1);
+                *sxy = start.sxy[i] + dt * rate(2);
+                *sqq = start.sqq[i] + dt * rate(3);
+            }
+        },
+    );
+}
+
+/// The visco-plastic relaxation of the stress deviator over the step (spec §3), exact
+/// for any μ/η ([`crate::strength::plasticity::relax`]), with the yield stress, shear
+/// modulus and viscosity of the step's start; the plastic strain grows by what the
+/// stress lost. A particle without shear modulus (a fluid, or molten) has no deviator.
+fn relax_stress(out: &mut Particles, start: &Particles, materials: &[Material], dt: f64) {
+    (&mut out.sxx, &mut out.syy, &mut out.sxy, &mut out.sqq, &mut out.eps_p).into_par_iter().enumerate().for_each(
+        |(i, (sxx, syy, sxy, sqq, eps_p))| {
+            let mat = &materials[start.material[i] as usize];
+            if mat.strength.is_none() {
+                return;
+            }
+            let mu = start.shear[i];
+            if mu <= 0.0 {
+                (*sxx, *syy, *sxy, *sqq) = (0.0, 0.0, 0.0, 0.0);
+                return;
+            }
+            let eta = mat.eos.reference_density().map_or(1.0, |rho0| start.rho[i] / rho0);
+            let state = LocalState {
+                eta,
+                pressure: start.p[i],
+                temperature: start.temperature[i],
+                plastic_strain: start.eps_p[i],
+            };
+            let y = mat.strength.yield_stress(&state);
+            let viscosity = mat.viscosity.map_or(0.0, |v| v.at(start.temperature[i]));
+            let (s, d_eps) = plasticity::relax([*sxx, *syy, *sxy, *sqq], y, mu, viscosity, dt);
+            [*sxx, *syy, *sxy, *sqq] = s;
+            *eps_p = start.eps_p[i] + d_eps;
         },
     );
 }

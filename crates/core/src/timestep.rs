@@ -4,9 +4,10 @@
 //!   particle's pairs (the signal speed of the pair viscosity);
 //! - volume: `Δt ≤ f_V / |div_i|`, no particle changes its volume by more than `f_V`
 //!   in a step;
-//! - energy: `Δt ≤ ½ e_i / (−de_i/dt)` where the internal energy falls, so that none
-//!   loses more than half of it in one step (cold matter at a hot interface or in a
-//!   strong expansion would otherwise overshoot to negative energy);
+//! - energy: `Δt ≤ ½ e_i / (−de_i/dt)` where the internal energy of a gas falls, so
+//!   that none loses more than half of it in one step (cold gas at a hot interface or
+//!   in a strong expansion would otherwise overshoot to negative energy; a solid's
+//!   energy is measured from its reference state and may pass through zero);
 //! - sides: `Δt ≤ ½ d_i / w_n`, no particle runs more than half way to a wall or the
 //!   axis in one step (`d_i` its distance to the side, `w_n` its speed towards it);
 //! - growth: `Δt ≤ g Δt_prev`, so that the step rises smoothly after a collapse;
@@ -14,7 +15,7 @@
 //! Strength, magnetic and diffusion limits join this list with their physics.
 
 use crate::boundary::{Domain, SideKind};
-use crate::physics::gas_dynamics::Rates;
+use crate::physics::continuum::Rates;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -84,6 +85,7 @@ pub fn choose(
     h: &[f64],
     c: &[f64],
     e: &[f64],
+    gas: &[bool],
     rates: &Rates,
     ctl: &Controls,
     side: Option<(f64, usize)>,
@@ -96,7 +98,8 @@ pub fn choose(
         .map(|i| {
             let courant = (ctl.cfl * h[i] / (c[i] + rates.approach[i]), Limit::Courant, i);
             let volume = (ctl.max_volume_change / rates.div[i].abs(), Limit::Volume, i);
-            let energy = (if rates.de[i] < 0.0 { 0.5 * e[i] / -rates.de[i] } else { f64::INFINITY }, Limit::Energy, i);
+            let energy =
+                (if gas[i] && rates.de[i] < 0.0 { 0.5 * e[i] / -rates.de[i] } else { f64::INFINITY }, Limit::Energy, i);
             [volume, energy].into_iter().fold(courant, |a, b| if b.0 < a.0 { b } else { a })
         })
         .reduce(
@@ -134,18 +137,22 @@ mod tests {
         r.div = vec![0.0, 0.0, -100.0];
         let ctl = Controls { cfl: 0.5, max_volume_change: 0.1, growth: 1.1 };
         let e = [1.0; 3];
-        let ch = choose(&[1.0, 0.5, 1.0], &[1.0, 1.0, 1.0], &e, &r, &ctl, None, None, 10.0);
+        let ch = choose(&[1.0, 0.5, 1.0], &[1.0, 1.0, 1.0], &e, &[true; 3], &r, &ctl, None, None, 10.0);
         assert_eq!((ch.limit, ch.particle), (Limit::Volume, Some(2)));
         assert!((ch.dt - 1e-3).abs() < 1e-15);
         r.de = vec![0.0, -1e4, 0.0];
-        let ch = choose(&[1.0, 0.5, 1.0], &[1.0, 1.0, 1.0], &e, &r, &ctl, None, None, 10.0);
+        let ch = choose(&[1.0, 0.5, 1.0], &[1.0, 1.0, 1.0], &e, &[true; 3], &r, &ctl, None, None, 10.0);
         assert_eq!((ch.limit, ch.particle, ch.dt), (Limit::Energy, Some(1), 0.5e-4));
-        let ch = choose(&[1.0, 0.5, 1.0], &[1.0, 1.0, 1.0], &e, &r, &ctl, None, Some(1e-5), 10.0);
+        let ch = choose(&[1.0, 0.5, 1.0], &[1.0, 1.0, 1.0], &e, &[true; 3], &r, &ctl, None, Some(1e-5), 10.0);
         assert_eq!(ch.limit, Limit::Growth);
+        // A solid's energy may pass through zero: no energy limit.
+        let ch = choose(&[1.0, 0.5, 1.0], &[1.0, 1.0, 1.0], &e, &[false; 3], &r, &ctl, None, None, 10.0);
+        assert_eq!(ch.limit, Limit::Volume);
         let ch = choose(
             &[1.0],
             &[1.0],
             &[1.0],
+            &[true],
             &Rates { div: vec![0.0], approach: vec![0.0], de: vec![0.0], ..Default::default() },
             &ctl,
             None,

@@ -31,6 +31,7 @@ fn jittered(n: usize, jitter: f64, velocity: impl Fn(f64, f64) -> (f64, f64)) ->
                 rho: 1.0,
                 e: 1.0 / ((GAMMA - 1.0) * 1.0),
                 h: s,
+                ..Default::default()
             });
         }
     }
@@ -38,7 +39,7 @@ fn jittered(n: usize, jitter: f64, velocity: impl Fn(f64, f64) -> (f64, f64)) ->
 }
 
 fn gas() -> Vec<Material> {
-    vec![Material { name: "gas".into(), eos: Eos::IdealGas { gamma: GAMMA } }]
+    vec![Material::fluid("gas", Eos::IdealGas { gamma: GAMMA })]
 }
 
 fn run(sim: &mut Simulation, steps: usize) {

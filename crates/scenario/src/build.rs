@@ -167,6 +167,7 @@ fn fill(s: &Scenario, body: &Body) -> Vec<ParticleInit> {
                 rho: body.state.density,
                 e: body.state.energy,
                 h: area.sqrt(),
+                ..Default::default()
             }
         })
         .collect()
@@ -240,6 +241,7 @@ mod tests {
                 rho: 1.0,
                 e: 1.0,
                 h: 1.0,
+                ..Default::default()
             });
         }
         deposit(&mut p, &Deposit { center: [0.0, 0.0], radius: 1.0, energy: 6.0 }).unwrap();

@@ -9,6 +9,7 @@
 use crate::{LatticeKind, Overlap};
 use hefp_core::boundary::SideKind;
 use hefp_core::eos::Eos;
+use hefp_core::strength::{Strength, Viscosity};
 use hefp_core::{Geometry, Numerics};
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
 use serde::Deserialize;
@@ -94,6 +95,12 @@ pub struct Material {
     pub eos: Option<Eos>,
     /// The name of a material of the library ([`hefp_core::material::presets`]).
     pub preset: Option<String>,
+    /// Strength model of a solid (none: a fluid).
+    pub strength: Option<Strength>,
+    /// Viscosity of the plastic flow, η = eta0 exp(t0/T).
+    pub viscosity: Option<Viscosity>,
+    /// Specific heat at constant volume, J/(kg K).
+    pub specific_heat: Option<f64>,
 }
 
 #[derive(Deserialize)]

@@ -293,7 +293,16 @@ impl Check<'_> {
                     self.error(&path.key("name"), format!("the name `{name}` is already used by material[{j}]"))
                 );
             }
-            materials.push(Material { name, eos });
+            let strength = m.strength.unwrap_or_default();
+            if !strength.is_none() {
+                self.checked_table(&path.key("strength"), &strength, "strength model", || strength.validate())?;
+            }
+            if let Some(v) = &m.viscosity {
+                self.checked_table(&path.key("viscosity"), v, "viscosity", || Ok(()))?;
+            }
+            let material = Material { name, eos, strength, viscosity: m.viscosity, specific_heat: m.specific_heat };
+            material.validate().map_err(|msg| self.error(&path, msg))?;
+            materials.push(material);
         }
         Ok(materials)
     }
@@ -340,11 +349,22 @@ impl Check<'_> {
         }
     }
 
-    /// The EOS enum of `hefp-core` does not refuse unknown keys, so they are compared
-    /// here with the keys of the model that was read.
     fn eos(&self, path: &FieldPath, eos: &Eos) -> Result<()> {
-        let model = toml::Value::try_from(eos).ok().and_then(|v| v.as_table().cloned()).unwrap_or_default();
-        let kind = model.get("type").and_then(|t| t.as_str()).unwrap_or("this").to_string();
+        self.checked_table(path, eos, "equation of state", || eos.validate())
+    }
+
+    /// The model enums of `hefp-core` do not refuse unknown keys, so they are compared
+    /// here with the keys of the model that was read; then every number must be finite
+    /// and the model's own check must pass.
+    fn checked_table<T: serde::Serialize>(
+        &self,
+        path: &FieldPath,
+        value: &T,
+        what: &str,
+        check: impl Fn() -> std::result::Result<(), String>,
+    ) -> Result<()> {
+        let model = toml::Value::try_from(value).ok().and_then(|v| v.as_table().cloned()).unwrap_or_default();
+        let kind = model.get("type").and_then(|t| t.as_str()).map_or(String::new(), |t| format!("{t} "));
         let known: Vec<String> = model.keys().filter(|k| *k != "type").cloned().collect();
         for key in self.map.keys_of(path) {
             if key != "type" && !known.contains(&key) {
@@ -352,15 +372,12 @@ impl Check<'_> {
                 let hint = suggestion(&key, names.iter().copied());
                 return Err(self.map.key_error(
                     &path.key(&key),
-                    format!(
-                        "unknown key `{key}` for a {kind} equation of state: expected {}{hint}",
-                        listed(&names, "or")
-                    ),
+                    format!("unknown key `{key}` for a {kind}{what}: expected {}{hint}", listed(&names, "or")),
                 ));
             }
         }
         self.all_finite(path, &model)?;
-        eos.validate().map_err(|m| self.core_error(path, &m, &known))
+        check().map_err(|m| self.core_error(path, &m, &known))
     }
 
     fn bodies(

@@ -54,7 +54,7 @@ pub struct Preset {
 impl Preset {
     /// The material as a scenario uses it, under the preset's name.
     pub fn material(&self) -> Material {
-        Material { name: self.name.to_string(), eos: self.eos.clone() }
+        Material::fluid(self.name, self.eos.clone())
     }
 
     /// The parameter called `name`, if the preset has one.

@@ -18,6 +18,12 @@ pub struct Points {
     pub rho: Vec<f64>,
     pub c: Vec<f64>,
     pub shock_slope: Vec<f64>,
+    /// Stress deviator, in-plane components (Pa).
+    pub sxx: Vec<f64>,
+    pub syy: Vec<f64>,
+    pub sxy: Vec<f64>,
+    /// Shear wave speed √(μ/ρ) (m/s).
+    pub cs: Vec<f64>,
     /// Least-squares gradients: ∂p/∂x, ∂p/∂y, ∂vx/∂x, ∂vx/∂y, ∂vy/∂x, ∂vy/∂y.
     pub grad: [Vec<f64>; 6],
 }
@@ -44,6 +50,10 @@ impl Points {
             &mut self.rho,
             &mut self.c,
             &mut self.shock_slope,
+            &mut self.sxx,
+            &mut self.syy,
+            &mut self.sxy,
+            &mut self.cs,
         ] {
             v.resize(n, 0.0);
         }
@@ -72,8 +82,12 @@ impl Points {
         self.p[..n].copy_from_slice(&parts.p);
         self.rho[..n].copy_from_slice(&parts.rho);
         self.c[..n].copy_from_slice(&parts.c);
+        self.sxx[..n].copy_from_slice(&parts.sxx);
+        self.syy[..n].copy_from_slice(&parts.syy);
+        self.sxy[..n].copy_from_slice(&parts.sxy);
         for i in 0..n {
             self.shock_slope[i] = materials[parts.material[i] as usize].eos.shock_slope();
+            self.cs[i] = if parts.shear[i] > 0.0 { (parts.shear[i] / parts.rho[i]).sqrt() } else { 0.0 };
         }
         for (k, im) in self.images.iter().enumerate() {
             let s = im.source as usize;
@@ -83,6 +97,11 @@ impl Points {
             self.rho[n + k] = parts.rho[s];
             self.c[n + k] = parts.c[s];
             self.shock_slope[n + k] = self.shock_slope[s];
+            // A stress component S_ab maps with s_a s_b.
+            self.sxx[n + k] = parts.sxx[s];
+            self.syy[n + k] = parts.syy[s];
+            self.sxy[n + k] = im.s[0] * im.s[1] * parts.sxy[s];
+            self.cs[n + k] = self.cs[s];
         }
     }
 

@@ -1,0 +1,208 @@
+//! Momentum and energy of a continuum — gas (seed (28)–(31)) and solid (seed (1)–(4)) —
+//! in the conservative form of the particles' cells, with the stress `σ = −p I + S`:
+//!
+//! ```text
+//!   m_i dw_i/dt = Σ_f A_f t*_f + α 2π a_i (p_i − S_θθ,i) r̂
+//!   m_i dE_i/dt = Σ_f A_f t*_f·(w*_f − w_i) − α 2π a_i (p_i − S_θθ,i) u_i
+//!   ρ_i = m_i / V_i                      (V_i, a_i: volume and planar area of the cell)
+//! ```
+//!
+//! The sums run over the faces of particle i's cell ([`crate::cells`]), each shared with
+//! one neighbour; `t*_f = σ*_nn n + σ*_nt t` is the traction of the interface state of
+//! the pair, `w*_f` its velocity. Normal part: the acoustic two-shock state of
+//! [`super::pair_flux`] between the two particles' normal stresses `p − n·S·n`,
+//! reconstructed to the pair's midpoint with their least-squares gradients (spec §1.3;
+//! limited, second order); it carries the pair viscosity. Tangential part: the
+//! acoustic state of the shear wave, with impedances `ρ c_s`:
+//!
+//! ```text
+//!   σ*_nt = (Z_R σ_L + Z_L σ_R + Z_L Z_R (v_R − v_L)) / (Z_L + Z_R),   σ = t·S·n
+//!   v*    = (Z_L v_L + Z_R v_R + σ_R − σ_L) / (Z_L + Z_R)              (v the tangential velocity)
+//! ```
+//!
+//! which is zero in a fluid. The `α` terms are the hoop force and work of a ring: with
+//! them, a uniform stress exerts no force in RZ either, because
+//! `Σ_f 2π r_f l_f n_f = 2π a_i r̂` for a closed polygon.
+//!
+//! The total energy `E + |w|²/2` changes by the face work `Σ_f A_f t*_f·w*_f / m`
+//! alone; the integrator advances it and takes E as the difference, which keeps the
+//! total exactly conserved in time as well (see `simulation::advance`). The stress
+//! deviator's rate ([`super::stress`]) comes from the least-squares velocity gradient.
+//!
+//! Properties: a face flux leaves one particle and enters its neighbour, so momentum
+//! (axial in RZ) and total energy are conserved to round-off; a closed cell feels no
+//! force from a uniform stress and a uniform velocity does no work, so uniform states
+//! stay uniform; density follows the particles' positions exactly, so shocks move at the
+//! Rankine–Hugoniot speed.
+
+use super::pair_flux::{interface, limited, Side, Viscosity};
+use super::points::Points;
+use super::stress;
+use crate::cells::{Cells, VACUUM};
+use crate::neighbours::NeighbourList;
+use crate::stencil::Stencils;
+use rayon::prelude::*;
+use std::f64::consts::PI;
+
+/// Largest pressure change reconstructed from a particle to a face, in units of the
+/// particle's ρc² (for an ideal gas about 0.4 of its pressure).
+const RECONSTRUCTION: f64 = 0.3;
+
+/// Time derivatives of every real particle.
+#[derive(Clone, Debug, Default)]
+pub struct Rates {
+    pub ax: Vec<f64>,
+    pub ay: Vec<f64>,
+    pub de: Vec<f64>,
+    /// Rate of specific total energy E + |w|²/2 (J/kg/s): the face work alone.
+    pub de_total: Vec<f64>,
+    /// Volume change rate over volume (1/s), for the time step.
+    pub div: Vec<f64>,
+    /// Fastest approach of any pair (m/s), for the time step.
+    pub approach: Vec<f64>,
+    /// Rate of the stress deviator `[S_xx, S_yy, S_xy, S_θθ]` (Pa/s).
+    pub ds: Vec<[f64; 4]>,
+}
+
+impl Rates {
+    pub fn resize(&mut self, n: usize) {
+        for v in [&mut self.ax, &mut self.ay, &mut self.de, &mut self.de_total, &mut self.div, &mut self.approach] {
+            v.resize(n, 0.0);
+        }
+        self.ds.resize(n, [0.0; 4]);
+    }
+}
+
+/// Least-squares gradients of pressure and velocity at the real particles, then mirrored
+/// onto the images.
+pub fn gradients(list: &NeighbourList, st: &Stencils, pts: &mut Points) {
+    let n = pts.n_real;
+    let [gpx, gpy, gxx, gxy, gyx, gyy] = &mut pts.grad;
+    let (p, vx, vy) = (&pts.p, &pts.vx, &pts.vy);
+    (&mut gpx[..n], &mut gpy[..n], &mut gxx[..n], &mut gxy[..n], &mut gyx[..n], &mut gyy[..n])
+        .into_par_iter()
+        .enumerate()
+        .for_each(|(i, (a, b, c, d, e, f))| {
+            (*a, *b) = st.gradient(list, i, p);
+            (*c, *d) = st.gradient(list, i, vx);
+            (*e, *f) = st.gradient(list, i, vy);
+        });
+    pts.gradients_to_images();
+}
+
+pub struct Settings<'a> {
+    pub axisymmetric: bool,
+    pub viscosity: Viscosity,
+    pub second_order: bool,
+    /// Lowest interface pressure (Pa) per real particle's material.
+    pub min_pressure: &'a [f64],
+    pub mass: &'a [f64],
+    /// Shear modulus (Pa) and hoop stress deviator S_θθ (Pa) of the real particles.
+    pub shear: &'a [f64],
+    pub sqq: &'a [f64],
+}
+
+/// The time derivatives of every real particle from the current points, cells and
+/// gradients.
+pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
+    let n = pts.n_real;
+    out.resize(n);
+    let g = &pts.grad;
+    (&mut out.ax, &mut out.ay, &mut out.de, &mut out.de_total, &mut out.div, &mut out.approach, &mut out.ds)
+        .into_par_iter()
+        .enumerate()
+        .for_each(|(i, (ax, ay, de, de_total, div, approach, ds))| {
+            let (xi, yi, vxi, vyi, pi) = (pts.x[i], pts.y[i], pts.vx[i], pts.vy[i], pts.p[i]);
+            let si = [pts.sxx[i], pts.syy[i], pts.sxy[i]];
+            let (mut fx, mut fy, mut work, mut flux, mut dvol, mut wmax) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0f64);
+            for f in cells.faces_of(i) {
+                if f.neighbour == VACUUM {
+                    continue; // zero traction, no work
+                }
+                let j = f.neighbour as usize;
+                let (dx, dy) = (pts.x[j] - xi, pts.y[j] - yi);
+                let (nx, ny) = (f.nx, f.ny);
+                let (tx, ty) = (-ny, nx);
+                let sj = [pts.sxx[j], pts.syy[j], pts.sxy[j]];
+                // Normal and shear stress of each side on the face: n·S·n and t·S·n.
+                let nn = |s: [f64; 3]| s[0] * nx * nx + s[1] * ny * ny + 2.0 * s[2] * nx * ny;
+                let tn = |s: [f64; 3]| (s[1] - s[0]) * nx * ny + s[2] * (nx * nx - ny * ny);
+                let (mut pl, mut pr) = (pi - nn(si), pts.p[j] - nn(sj));
+                let own = pl;
+                let (mut vxl, mut vyl, mut vxr, mut vyr) = (vxi, vyi, pts.vx[j], pts.vy[j]);
+                if set.second_order {
+                    let half = |gi: f64, gj: f64, di: f64| (0.5 * limited(gi, di), 0.5 * limited(gj, di));
+                    let (a, b) = half(g[0][i] * dx + g[1][i] * dy, g[0][j] * dx + g[1][j] * dy, pts.p[j] - pi);
+                    // In a pair moving apart, at most RECONSTRUCTION ρc² either way: a cold,
+                    // thin particle expanding beside a steep rise of pressure must not see the
+                    // neighbour's pressure at its own face, or it would do more work than its
+                    // internal energy holds. (In a pair closing, the shock's heating rules.)
+                    let apart = (pts.vx[j] - vxi) * dx + (pts.vy[j] - vyi) * dy > 0.0;
+                    if apart {
+                        let ci = RECONSTRUCTION * pts.rho[i] * pts.c[i].powi(2);
+                        let cj = RECONSTRUCTION * pts.rho[j] * pts.c[j].powi(2);
+                        pl += a.clamp(-ci, ci);
+                        pr -= b.clamp(-cj, cj);
+                    } else {
+                        pl += a;
+                        pr -= b;
+                    }
+                    let (a, b) = half(g[2][i] * dx + g[3][i] * dy, g[2][j] * dx + g[3][j] * dy, vxr - vxl);
+                    vxl += a;
+                    vxr -= b;
+                    let (a, b) = half(g[4][i] * dx + g[5][i] * dy, g[4][j] * dx + g[5][j] * dy, vyr - vyl);
+                    vyl += a;
+                    vyr -= b;
+                }
+                let ui = vxi * nx + vyi * ny;
+                let left = Side { p: pl, u: vxl * nx + vyl * ny, rho: pts.rho[i], c: pts.c[i], s: pts.shock_slope[i] };
+                let right = Side { p: pr, u: vxr * nx + vyr * ny, rho: pts.rho[j], c: pts.c[j], s: pts.shock_slope[j] };
+                let (dp, du, w) = interface(left, right, own, ui, set.viscosity);
+                let pstar = (own + dp).max(set.min_pressure[i]);
+                // Shear: the acoustic state of the tangential wave (zero in a fluid).
+                let (zl, zr) = (pts.rho[i] * pts.cs[i], pts.rho[j] * pts.cs[j]);
+                let (vl, vr) = (vxl * tx + vyl * ty, vxr * tx + vyr * ty);
+                let (taul, taur) = (tn(si), tn(sj));
+                let vti = vxi * tx + vyi * ty;
+                let (tau, dvt) = if zl + zr > 0.0 {
+                    (
+                        (zr * taul + zl * taur + zl * zr * (vr - vl)) / (zl + zr),
+                        (zl * (vl - vti) + zr * (vr - vti) + taur - taul) / (zl + zr),
+                    )
+                } else {
+                    (0.5 * (taul + taur), 0.5 * (vl + vr) - vti)
+                };
+                fx += f.area * (-pstar * nx + tau * tx);
+                fy += f.area * (-pstar * ny + tau * ty);
+                work += f.area * (-pstar * du + tau * dvt);
+                flux += f.area * (-pstar * (ui + du) + tau * (vti + dvt));
+                dvol += f.area * du;
+                wmax = wmax.max(w);
+            }
+            let hoop = if set.axisymmetric { vxi / xi } else { 0.0 };
+            if set.axisymmetric {
+                let ring = 2.0 * PI * cells.area[i];
+                let hoop_stress = pi - set.sqq[i];
+                fx += ring * hoop_stress;
+                work -= ring * hoop_stress * vxi;
+                dvol += ring * vxi;
+            }
+            let m = set.mass[i];
+            *ax = fx / m;
+            *ay = fy / m;
+            *de = work / m;
+            *de_total = flux / m;
+            *div = dvol / cells.volume[i];
+            *approach = wmax;
+            *ds = if set.shear[i] > 0.0 {
+                stress::rate(
+                    [g[2][i], g[3][i], g[4][i], g[5][i]],
+                    hoop,
+                    [si[0], si[1], si[2], set.sqq[i]],
+                    set.shear[i],
+                )
+            } else {
+                [0.0; 4]
+            };
+        });
+}
