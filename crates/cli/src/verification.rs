@@ -383,24 +383,10 @@ pub fn vacuum(per_length: usize, split_ratio: f64) -> Result<VacuumResult> {
     })
 }
 
-/// OFHC copper as the solid verification problems use it: Mie–Grüneisen EOS and
-/// Steinberg–Guinan strength with Steinberg's (1996) parameters (`shared/data/materials.md`);
-/// specific heat: c_p at 300 K (CRC Handbook, 385 J/(kg K)) standing in for c_v.
-pub const COPPER: &str = r#"[[material]]
-name = "copper"
-eos = { type = "mie_gruneisen", rho0 = 8930.0, c0 = 3940.0, s = 1.489, gamma0 = 2.02 }
-strength = { type = "steinberg_guinan", shear_modulus = 47.7e9, yield_stress = 0.12e9, max_yield_stress = 0.64e9, beta = 36.0, n = 0.45, pressure_coefficient = 2.83e-11, temperature_coefficient = 3.77e-4, melt_temperature = 1790.0, gamma0 = 2.02, melt_a = 1.5 }
-specific_heat = 385.0
-"#;
-
-/// Al 6061-T6 likewise (Steinberg 1996, `shared/data/materials.md`; c_p of aluminium at
-/// 300 K, CRC Handbook, 897 J/(kg K)).
-pub const ALUMINIUM: &str = r#"[[material]]
-name = "aluminium"
-eos = { type = "mie_gruneisen", rho0 = 2703.0, c0 = 5240.0, s = 1.40, gamma0 = 1.97 }
-strength = { type = "steinberg_guinan", shear_modulus = 27.6e9, yield_stress = 0.29e9, max_yield_stress = 0.68e9, beta = 125.0, n = 0.10, pressure_coefficient = 6.52e-11, temperature_coefficient = 6.16e-4, melt_temperature = 1220.0, gamma0 = 1.97, melt_a = 1.5 }
-specific_heat = 897.0
-"#;
+/// The library's OFHC copper and Al 6061-T6 (Mie–Grüneisen EOS, Steinberg–Guinan
+/// strength; `hefp materials copper`), as the solid verification problems use them.
+pub const COPPER: &str = "[[material]]\npreset = \"copper\"\n";
+pub const ALUMINIUM: &str = "[[material]]\npreset = \"aluminium_6061\"\n";
 
 /// Linear Us–up Hugoniot of a plate material: ρ0 (kg/m³), c0 (m/s), s.
 #[derive(Clone, Copy, Debug)]
@@ -525,7 +511,7 @@ pub fn plate_impact(per_mm: usize, aluminium_target: bool) -> Result<ImpactResul
     let (target, target_text) =
         if aluminium_target { (Hugoniot::ALUMINIUM, ALUMINIUM) } else { (Hugoniot::COPPER, "") };
     let up = impedance_match(Hugoniot::COPPER, target, 500.0);
-    let target_name = if aluminium_target { "aluminium" } else { "copper" };
+    let target_name = if aluminium_target { "aluminium_6061" } else { "copper" };
     let s = 1e-3 / per_mm as f64;
     let ly = 4.0 * s;
     let text = format!(

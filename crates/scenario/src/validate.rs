@@ -293,14 +293,24 @@ impl Check<'_> {
                     self.error(&path.key("name"), format!("the name `{name}` is already used by material[{j}]"))
                 );
             }
-            let strength = m.strength.unwrap_or_default();
-            if !strength.is_none() {
-                self.checked_table(&path.key("strength"), &strength, "strength model", || strength.validate())?;
+            // A preset brings its strength, viscosity and specific heat; the file's own
+            // keys replace them.
+            let base = preset.map(|p| p.material());
+            if let Some(strength) = &m.strength {
+                if !strength.is_none() {
+                    self.checked_table(&path.key("strength"), strength, "strength model", || strength.validate())?;
+                }
             }
             if let Some(v) = &m.viscosity {
                 self.checked_table(&path.key("viscosity"), v, "viscosity", || Ok(()))?;
             }
-            let material = Material { name, eos, strength, viscosity: m.viscosity, specific_heat: m.specific_heat };
+            let material = Material {
+                name,
+                eos,
+                strength: m.strength.or(base.as_ref().map(|b| b.strength)).unwrap_or_default(),
+                viscosity: m.viscosity.or(base.as_ref().and_then(|b| b.viscosity)),
+                specific_heat: m.specific_heat.or(base.as_ref().and_then(|b| b.specific_heat)),
+            };
             material.validate().map_err(|msg| self.error(&path, msg))?;
             materials.push(material);
         }

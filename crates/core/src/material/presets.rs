@@ -1,8 +1,8 @@
 //! The material library: named materials with every parameter, its unit and its source.
 //!
-//! Only ideal gases so far (the one EOS the code has); solids and explosives join the
-//! same list with their own EOS, and [`Preset::parameters`] lists whatever their models
-//! need. Each parameter says where its value comes from, so that `hefp materials NAME`
+//! Ideal gases and metals (Mie–Grüneisen EOS with Steinberg–Guinan strength); explosives
+//! join the same list with their own EOS, and [`Preset::parameters`] lists whatever
+//! their models need. Each parameter says where its value comes from, so that `hefp materials NAME`
 //! can print it and a user can check it.
 //!
 //! Gases are given at 1 atm (101325 Pa) and 15 °C (288.15 K), the sea-level state of the
@@ -12,8 +12,9 @@
 //! pressure, and only its temperature (which it does not carry) is off, by at most 0.6 %
 //! (carbon dioxide, xenon).
 
-use super::Material;
+use super::{Material, ROOM_TEMPERATURE};
 use crate::eos::Eos;
+use crate::strength::{MeltLaw, SteinbergGuinan, Strength, Viscosity};
 use std::sync::OnceLock;
 
 /// 1 atm in Pa (exact by definition).
@@ -49,12 +50,21 @@ pub struct Preset {
     /// Every parameter: the EOS's first (under their keys), then the reference state
     /// and the properties behind it.
     pub parameters: Vec<Parameter>,
+    pub strength: Strength,
+    pub viscosity: Option<Viscosity>,
+    pub specific_heat: Option<f64>,
 }
 
 impl Preset {
     /// The material as a scenario uses it, under the preset's name.
     pub fn material(&self) -> Material {
-        Material::fluid(self.name, self.eos.clone())
+        Material {
+            name: self.name.to_string(),
+            eos: self.eos.clone(),
+            strength: self.strength,
+            viscosity: self.viscosity,
+            specific_heat: self.specific_heat,
+        }
     }
 
     /// The parameter called `name`, if the preset has one.
@@ -85,7 +95,7 @@ pub fn eos_kind(eos: &Eos) -> &'static str {
 /// Every preset, in the order `hefp materials` lists them.
 pub fn presets() -> &'static [Preset] {
     static ALL: OnceLock<Vec<Preset>> = OnceLock::new();
-    ALL.get_or_init(|| GASES.iter().map(Gas::preset).collect())
+    ALL.get_or_init(|| GASES.iter().map(Gas::preset).chain(METALS.iter().map(Metal::preset)).collect())
 }
 
 /// The preset called `name`, ignoring case; a space or `-` counts as `_`
@@ -146,9 +156,153 @@ impl Gas {
                     source: self.molar_mass_source,
                 },
             ],
+            strength: Strength::None,
+            viscosity: None,
+            specific_heat: None,
         }
     }
 }
+
+/// A metal: Mie–Grüneisen EOS on its linear U_s–u_p Hugoniot and Steinberg–Guinan
+/// strength, at zero pressure and 300 K, as the table below writes it.
+struct Metal {
+    name: &'static str,
+    description: &'static str,
+    /// ρ0 kg/m³, c0 m/s, s, Γ0.
+    hugoniot: [f64; 4],
+    /// G0 Pa, Y0 Pa, Y_max Pa, β, n, ε_i, A Pa⁻¹, B K⁻¹, T_m0 K, a.
+    strength: [f64; 10],
+    /// c_p at 300 K, J/(kg K), standing in for c_v.
+    specific_heat: f64,
+    viscosity: Option<Viscosity>,
+}
+
+/// Where the metals' EOS and strength rows come from.
+const STEINBERG: &str = "Steinberg, UCRL-MA-106439 (1996), via shared/data/materials.md [S]";
+const CRC: &str = "CRC Handbook of Chemistry and Physics, c_p at 300 K (for c_v)";
+
+impl Metal {
+    fn preset(&self) -> Preset {
+        let [rho0, c0, s, gamma0] = self.hugoniot;
+        let [g0, y0, ymax, beta, n, eps_i, a_p, b_t, tm0, melt_a] = self.strength;
+        let sg = SteinbergGuinan {
+            shear_modulus: g0,
+            yield_stress: y0,
+            max_yield_stress: ymax,
+            beta,
+            n,
+            initial_plastic_strain: eps_i,
+            pressure_coefficient: a_p,
+            temperature_coefficient: b_t,
+            melt_temperature: tm0,
+            gamma0,
+            melt_a,
+            melt_law: MeltLaw::Steinberg,
+        };
+        let p = |name, value, unit| Parameter { name, value, unit, source: STEINBERG };
+        let mut parameters = vec![
+            p("rho0", rho0, "kg/m^3"),
+            p("c0", c0, "m/s"),
+            p("s", s, "-"),
+            p("gamma0", gamma0, "-"),
+            p("shear_modulus", g0, "Pa"),
+            p("yield_stress", y0, "Pa"),
+            p("max_yield_stress", ymax, "Pa"),
+            p("beta", beta, "-"),
+            p("n", n, "-"),
+            p("initial_plastic_strain", eps_i, "-"),
+            p("pressure_coefficient", a_p, "1/Pa"),
+            p("temperature_coefficient", b_t, "1/K"),
+            p("melt_temperature", tm0, "K"),
+            p("melt_a", melt_a, "-"),
+            Parameter { name: "specific_heat", value: self.specific_heat, unit: "J/(kg K)", source: CRC },
+            p("reference density", rho0, "kg/m^3"),
+            Parameter {
+                name: "reference pressure",
+                value: 0.0,
+                unit: "Pa",
+                source: "the Hugoniot's zero-pressure state",
+            },
+            Parameter {
+                name: "reference temperature",
+                value: ROOM_TEMPERATURE,
+                unit: "K",
+                source: "Steinberg's reference, 300 K",
+            },
+        ];
+        if let Some(v) = self.viscosity {
+            let source = "seed eq. (24), via shared/data/materials.md [D]";
+            parameters.push(Parameter { name: "viscosity eta0", value: v.eta0, unit: "Pa s", source });
+            parameters.push(Parameter { name: "viscosity t0", value: v.t0, unit: "K", source });
+        }
+        Preset {
+            name: self.name,
+            description: self.description,
+            eos: Eos::MieGruneisen { rho0, c0, s, gamma0 },
+            reference_density: rho0,
+            reference_pressure: 0.0,
+            reference_temperature: ROOM_TEMPERATURE,
+            parameters,
+            strength: Strength::SteinbergGuinan(sg),
+            viscosity: self.viscosity,
+            specific_heat: Some(self.specific_heat),
+        }
+    }
+}
+
+/// Mbar⁻¹ in Pa⁻¹.
+const PER_MBAR: f64 = 1e-11;
+
+const METALS: [Metal; 6] = [
+    Metal {
+        name: "copper",
+        description: "OFHC copper (half hard), Steinberg–Guinan, with the seed's viscosity (24)",
+        hugoniot: [8930.0, 3940.0, 1.489, 2.02],
+        strength: [47.7e9, 0.12e9, 0.64e9, 36.0, 0.45, 0.0, 2.83 * PER_MBAR, 3.77e-4, 1790.0, 1.5],
+        specific_heat: 385.0,
+        viscosity: Some(Viscosity { eta0: 5e-3, t0: 4380.0 }),
+    },
+    Metal {
+        name: "aluminium_6061",
+        description: "aluminium alloy 6061-T6, Steinberg–Guinan",
+        hugoniot: [2703.0, 5240.0, 1.40, 1.97],
+        strength: [27.6e9, 0.29e9, 0.68e9, 125.0, 0.10, 0.0, 6.52 * PER_MBAR, 6.16e-4, 1220.0, 1.5],
+        specific_heat: 897.0,
+        viscosity: None,
+    },
+    Metal {
+        name: "aluminium_7075",
+        description: "aluminium alloy 7075-T6, Steinberg–Guinan",
+        hugoniot: [2803.0, 5200.0, 1.36, 2.20],
+        strength: [26.7e9, 0.42e9, 0.81e9, 965.0, 0.10, 0.0, 6.52 * PER_MBAR, 6.16e-4, 1220.0, 1.7],
+        specific_heat: 897.0,
+        viscosity: None,
+    },
+    Metal {
+        name: "tantalum",
+        description: "tantalum, Steinberg–Guinan",
+        hugoniot: [16690.0, 3410.0, 1.20, 1.67],
+        strength: [69.0e9, 0.77e9, 1.10e9, 22.0, 0.283, 0.0, 1.45 * PER_MBAR, 1.30e-4, 4340.0, 1.3],
+        specific_heat: 140.0,
+        viscosity: None,
+    },
+    Metal {
+        name: "tungsten",
+        description: "tungsten, Steinberg–Guinan",
+        hugoniot: [19300.0, 4030.0, 1.237, 1.67],
+        strength: [160.0e9, 2.2e9, 4.0e9, 24.0, 0.19, 0.0, 0.938 * PER_MBAR, 1.38e-4, 4520.0, 1.3],
+        specific_heat: 132.0,
+        viscosity: None,
+    },
+    Metal {
+        name: "uranium",
+        description: "depleted uranium, Steinberg–Guinan",
+        hugoniot: [19050.0, 2480.0, 1.53, 2.32],
+        strength: [86.7e9, 0.40e9, 1.68e9, 2000.0, 0.16, 0.0375, 3.46 * PER_MBAR, 7.84e-4, 1710.0, 1.8],
+        specific_heat: 116.0,
+        viscosity: None,
+    },
+];
 
 const TOOLBOX: &str = "Engineering ToolBox, Specific Heat Ratio of Gases (cp/cv near 20 °C, 1 atm)";
 const MONATOMIC: &str = "monatomic ideal gas, cp/cv = (5/2 R)/(3/2 R) = 5/3 (kinetic theory)";
@@ -281,7 +435,7 @@ mod tests {
     #[test]
     fn names_are_unique_and_written_as_in_a_scenario() {
         for (i, p) in presets().iter().enumerate() {
-            assert!(p.name.chars().all(|c| c.is_ascii_lowercase() || c == '_'), "{}", p.name);
+            assert!(p.name.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_'), "{}", p.name);
             assert!(presets()[..i].iter().all(|q| q.name != p.name), "{} twice", p.name);
             assert_eq!(preset(p.name).map(|q| q.name), Some(p.name));
         }
@@ -314,6 +468,23 @@ mod tests {
     }
 
     #[test]
+    fn metals_are_valid_solids_with_their_tabulated_moduli() {
+        for name in ["copper", "aluminium_6061", "aluminium_7075", "tantalum", "tungsten", "uranium"] {
+            let p = preset(name).unwrap_or_else(|| panic!("{name}"));
+            p.material().validate().unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert!(!p.material().strength.is_none(), "{name}");
+            // Zero pressure and energy at the reference density; c is the bulk c0 there.
+            assert_eq!(p.reference_energy(), 0.0, "{name}");
+            assert_eq!(p.reference_sound_speed(), p.parameter("c0").unwrap().value, "{name}");
+        }
+        let cu = preset("copper").unwrap();
+        assert_eq!(cu.parameter("shear_modulus").unwrap().value, 47.7e9);
+        // materials.md: η = 1.1×10⁴ Pa·s at 300 K.
+        let eta = cu.material().viscosity.map_or(0.0, |v| v.at(300.0));
+        assert!((eta / 1.1e4 - 1.0).abs() < 0.01, "{eta}");
+    }
+
+    #[test]
     fn air_has_its_sound_speed_at_the_reference_state() {
         let air = preset("air").unwrap();
         assert_eq!(air.reference_pressure, 101_325.0);
@@ -327,7 +498,7 @@ mod tests {
     /// gases at 1 atm are within 0.6 % of it.
     #[test]
     fn densities_agree_with_the_molar_masses() {
-        for p in presets() {
+        for p in presets().iter().filter(|p| matches!(p.eos, Eos::IdealGas { .. })) {
             let m = p.parameter("molar mass").unwrap().value;
             let ideal = p.reference_pressure * m / (R * p.reference_temperature);
             let z = ideal / p.reference_density;
