@@ -5,16 +5,23 @@ use hefp_core::Simulation;
 use hefp_output::{Field, FieldData, Frame};
 
 /// Every field a run can write: (name, unit, description).
-pub const FIELDS: [(&str, &str, &str); 9] = [
+pub const FIELDS: [(&str, &str, &str); 16] = [
     ("rho", "kg/m^3", "density"),
     ("p", "Pa", "pressure"),
     ("e", "J/kg", "specific internal energy"),
     ("velocity", "m/s", "velocity (vx, vy); (u, v) in RZ"),
     ("speed", "m/s", "magnitude of the velocity"),
-    ("c", "m/s", "sound speed"),
+    ("c", "m/s", "sound speed (longitudinal in a solid)"),
     ("h", "m", "local particle spacing"),
     ("material", "-", "material index"),
     ("id", "-", "particle id"),
+    ("temperature", "K", "temperature, 300 K + E/c_v (300 K without a specific heat)"),
+    ("plastic_strain", "-", "equivalent plastic strain"),
+    ("von_mises", "Pa", "von Mises stress, sqrt(3/2 S:S)"),
+    ("sxx", "Pa", "stress deviator S_xx (S_rr in RZ)"),
+    ("syy", "Pa", "stress deviator S_yy (S_zz in RZ)"),
+    ("sxy", "Pa", "stress deviator S_xy (S_rz in RZ)"),
+    ("sqq", "Pa", "stress deviator S_θθ: hoop in RZ, out of plane in planar"),
 ];
 
 /// Derived per-particle arrays that are not stored in the particle state.
@@ -23,6 +30,7 @@ pub struct Derived {
     radius: Vec<f64>,
     material: Vec<f64>,
     id: Vec<f64>,
+    von_mises: Vec<f64>,
 }
 
 impl Derived {
@@ -33,6 +41,12 @@ impl Derived {
             radius: p.h.iter().map(|h| 0.5 * h).collect(),
             material: p.material.iter().map(|&m| m as f64).collect(),
             id: p.id.iter().map(|&i| i as f64).collect(),
+            von_mises: (0..p.len())
+                .map(|i| {
+                    (1.5f64).sqrt()
+                        * hefp_core::strength::plasticity::magnitude([p.sxx[i], p.syy[i], p.sxy[i], p.sqq[i]])
+                })
+                .collect(),
         }
     }
 }
@@ -55,9 +69,28 @@ pub fn frame<'a>(sim: &'a Simulation, d: &'a Derived, names: &[String]) -> Frame
             "c" => FieldData::Scalar(&p.c),
             "h" => FieldData::Scalar(&p.h),
             "material" => FieldData::Scalar(&d.material),
+            "temperature" => FieldData::Scalar(&p.temperature),
+            "plastic_strain" => FieldData::Scalar(&p.eps_p),
+            "von_mises" => FieldData::Scalar(&d.von_mises),
+            "sxx" => FieldData::Scalar(&p.sxx),
+            "syy" => FieldData::Scalar(&p.syy),
+            "sxy" => FieldData::Scalar(&p.sxy),
+            "sqq" => FieldData::Scalar(&p.sqq),
             _ => FieldData::Scalar(&d.id),
         };
         fields.push(Field { name, unit, data });
     }
     Frame { time: sim.time, axisymmetric: sim.geometry.is_axisymmetric(), x: &p.x, y: &p.y, radius: &d.radius, fields }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_scenario_schema_and_the_frames_name_the_same_fields() {
+        let mut ours: Vec<&str> = super::FIELDS.iter().map(|f| f.0).collect();
+        let mut schema = hefp_scenario::FIELDS.to_vec();
+        ours.sort_unstable();
+        schema.sort_unstable();
+        assert_eq!(ours, schema);
+    }
 }

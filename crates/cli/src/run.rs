@@ -357,11 +357,14 @@ fn conservation_plot(dir: &Path, csv: &str) -> Result<()> {
     let (Some(first), true) = (rows.first(), rows.len() > 1) else { return Ok(()) };
     let t: Vec<f64> = rows.iter().map(|r| r[0]).collect();
     // |relative drift| on a log axis (floored at 1e-17: exact conservation shows as a
-    // line at round-off rather than a flat zero).
-    let drift = |k: usize| -> Vec<f64> {
-        rows.iter().map(|r| ((r[k] - first[k]) / first[k].abs().max(1e-300)).abs().max(1e-17)).collect()
+    // line at round-off rather than a flat zero). Energy is measured against the larger
+    // of its initial total and the most kinetic plus internal energy the run held, so
+    // that a body starting with zero energy (a solid at rest) still has a scale.
+    let turnover = rows.iter().map(|r| r[8].abs() + r[9].abs()).filter(|v| v.is_finite()).fold(0.0, f64::max);
+    let drift = |k: usize, scale: f64| -> Vec<f64> {
+        rows.iter().map(|r| if scale > 0.0 { ((r[k] - first[k]) / scale).abs().max(1e-17) } else { 1e-17 }).collect()
     };
-    let (energy, mass) = (drift(10), drift(5));
+    let (energy, mass) = (drift(10, first[10].abs().max(turnover)), drift(5, first[5].abs()));
     lineplot::render_lines(
         &dir.join("conservation.png"),
         "conservation: |relative drift| of the totals",

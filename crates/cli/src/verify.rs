@@ -223,6 +223,52 @@ pub fn run(out: &Path, quick: bool) -> Result<()> {
         writeln!(md, "\n![{title}](vacuum.png)\n")?;
     }
     atomic::write(&out.join("report.md"), md.as_bytes())?;
+
+    // Solids: elastic waves and plate impacts in the library's copper and Al 6061-T6.
+    writeln!(md, "## Elastic waves in copper (slab 50 mm, t = 2.5 → 5 µs)\n\n| wave | particles per 50 mm | speed, m/s | exact, m/s | error |\n|---|---:|---:|---:|---:|")?;
+    let mut worst: [f64; 2] = [0.0; 2];
+    for (k, shear) in [false, true].into_iter().enumerate() {
+        for n in [100 / scale, 200 / scale, 400 / scale] {
+            let r = verification::elastic_wave(n, shear)?;
+            let err = r.speed / r.exact - 1.0;
+            writeln!(
+                md,
+                "| {} | {n} | {:.1} | {:.1} | {:+.2} % |",
+                if shear { "shear" } else { "longitudinal" },
+                r.speed,
+                r.exact,
+                100.0 * err
+            )?;
+            worst[k] = err.abs();
+        }
+    }
+    writeln!(
+        md,
+        "\nTargets at the finest run: longitudinal within 1 %: {}; shear within 1 %: {}\n",
+        pass(worst[0] <= 0.01),
+        pass(worst[1] <= 0.01)
+    )?;
+    writeln!(md, "## Plate impact, copper flyer at 500 m/s (planar slab, t = 1 µs)\n\n| target | particles per mm | u_p, m/s | exact | p, GPa | exact | error in p |\n|---|---:|---:|---:|---:|---:|---:|")?;
+    let mut ok = true;
+    for aluminium in [false, true] {
+        for n in [10 / scale, 20 / scale] {
+            let r = verification::plate_impact(n, aluminium)?;
+            let (ev, ep) = (r.particle_velocity / r.exact_velocity - 1.0, r.pressure / r.exact_pressure - 1.0);
+            ok &= ev.abs() <= if aluminium { 0.03 } else { 0.01 } && ep.abs() <= 0.03;
+            writeln!(
+                md,
+                "| {} | {n} | {:.1} | {:.1} | {:.3} | {:.3} | {:+.2} % |",
+                if aluminium { "Al 6061-T6" } else { "copper" },
+                r.particle_velocity,
+                r.exact_velocity,
+                1e-9 * r.pressure,
+                1e-9 * r.exact_pressure,
+                100.0 * ep
+            )?;
+        }
+    }
+    writeln!(md, "\nTargets: Cu–Cu u_p within 1 % and p within 3 % of the Hugoniot; Cu–Al within 3 % of impedance matching: {}\n", pass(ok))?;
+    atomic::write(&out.join("report.md"), md.as_bytes())?;
     print!("{md}");
     eprintln!("report written to {}", out.join("report.md").display());
     Ok(())

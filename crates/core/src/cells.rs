@@ -11,8 +11,7 @@
 //! with a particle's own image the wall (or the axis) itself.
 //!
 //! Free surfaces: every cell is also cut to a disc (a 16-gon) about its particle, of
-//! radius the mean distance to its near Delaunay neighbours (those within twice the
-//! nearest). Interior cells lie well inside their disc and are left whole; a cell at a
+//! radius 1.25 mean distances to its Delaunay neighbours. Interior cells lie well inside their disc and are left whole; a cell at a
 //! surface, or beside a hole, reaches one spacing into the vacuum and no farther. The
 //! disc comes from the positions alone and changes continuously with them: a surface
 //! rule that switches on and off (a gap in the neighbours' directions) makes cells jump
@@ -30,8 +29,10 @@ use rayon::prelude::*;
 /// cell that has neighbours all round (even beside a much larger cell).
 const BOX: f64 = 8.0;
 
-/// Radius of the disc a cell is cut to, in mean distances to its near Delaunay
-/// neighbours: wide enough to leave interior cells whole.
+/// Radius of the disc a cell is cut to, in mean distances to its Delaunay neighbours:
+/// wide enough to leave interior cells whole (the stencil would not do: in a slab
+/// compressed along x it holds only near neighbours along x, and the disc would cut
+/// the cell across).
 const REACH: f64 = 1.25;
 /// Sides of the polygon that stands for the disc.
 const DISC_SIDES: usize = 16;
@@ -127,11 +128,9 @@ fn outline(i: usize, list: &NeighbourList, pts: CutPoints, h: f64, poly: &mut Ve
     for (x, y) in [(xi - b, yi - b), (xi + b, yi - b), (xi + b, yi + b), (xi - b, yi + b)] {
         poly.push(Vertex { x, y, edge: VACUUM });
     }
-    let mut reach = 0.0;
     for &j in list.clip_of(i) {
         let (dx, dy) = (px[j as usize] - xi, py[j as usize] - yi);
         let d = (dx * dx + dy * dy).sqrt();
-        reach += d;
         // Points beyond twice the farthest corner cannot cut the cell.
         let rmax2 = poly.iter().map(|v| (v.x - xi).powi(2) + (v.y - yi).powi(2)).fold(0.0, f64::max);
         if d * d <= 4.0 * rmax2 {
@@ -139,8 +138,10 @@ fn outline(i: usize, list: &NeighbourList, pts: CutPoints, h: f64, poly: &mut Ve
             clip(poly, xi + 0.5 * dx, yi + 0.5 * dy, dx / d, dy / d, label, scratch);
         }
     }
-    let counted = list.clip_of(i).len();
-    let radius = if counted == 0 { LONE_APOTHEM * h } else { REACH * reach / counted as f64 };
+    let clips = list.clip_of(i);
+    let reach: f64 =
+        clips.iter().map(|&j| ((px[j as usize] - xi).powi(2) + (py[j as usize] - yi).powi(2)).sqrt()).sum();
+    let radius = if clips.is_empty() { LONE_APOTHEM * h } else { REACH * reach / clips.len() as f64 };
     // The disc: only where the cell reaches beyond it (a surface, or a hole).
     let beyond = |v: &Vertex| (v.x - xi).powi(2) + (v.y - yi).powi(2) > radius * radius;
     if poly.iter().any(beyond) {

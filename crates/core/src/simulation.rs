@@ -425,7 +425,7 @@ impl Simulation {
         advance(&mut self.particles, &self.work.saved, &predicted, &[&self.work.rates0, &self.work.rates1], dt);
         relax_stress(&mut self.particles, &self.work.saved, &self.materials, dt);
         self.work.saved = predicted;
-        regularise(&mut self.particles, &self.work.cells);
+        regularise(&mut self.particles, &self.work.cells, &self.work.gas);
 
         // Cells before the sides are enforced: the images still follow their sources
         // with this step's transforms (a particle wrapped across a periodic side would
@@ -521,8 +521,16 @@ impl Simulation {
 /// nothing resists it — and its cell stops following it. Within a quarter spacing
 /// nothing moves, so uniform states on jittered clouds are untouched. The cells are
 /// those of the predictor, which is where the particle is heading.
-fn regularise(p: &mut Particles, cells: &Cells) {
+///
+/// Only gas is moved: a move changes the cells and so the densities without any flow,
+/// which a gas shrugs off but a solid (ρc² of 100 GPa) feels as a pressure pulse — a
+/// block's corner cell, whose centroid lies off its particle along the diagonal, was
+/// moved at every step.
+fn regularise(p: &mut Particles, cells: &Cells, gas: &[bool]) {
     (&mut p.x, &mut p.y, &p.h).into_par_iter().enumerate().for_each(|(i, (x, y, &h))| {
+        if !gas[i] {
+            return;
+        }
         let (dx, dy) = (cells.centroid_x[i] - *x, cells.centroid_y[i] - *y);
         let d = (dx * dx + dy * dy).sqrt();
         let allowed = 0.25 * h;

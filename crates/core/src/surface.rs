@@ -3,7 +3,7 @@
 //! A particle whose neighbours leave an angular gap wider than 120° lies on a free
 //! surface (checked only where the search found an empty 45° sector). Its outward normal is `n = −Σ_j d̂_j / |Σ_j d̂_j|`
 //! over its near neighbours (the direction they are not), and a vacuum point is put at
-//! `x_i + g n`, where `g` is the depth of its nearest neighbour inwards (within 45° of
+//! `x_i + g n`, where `g` is the depth of its nearest neighbour inwards (within 53° of
 //! `−n`): the mirror of the row beneath. The bisector with that point bounds the cell
 //! half a row out, as if the body went on one more row — so a body's cells add up to
 //! its shape and the surface particles start at the density they were given; the vacuum
@@ -20,6 +20,11 @@ use rayon::prelude::*;
 /// A vacuum point closer than this fraction of its depth `g` to a neighbour of its
 /// particle would lie inside the body (a thin layer, a concave corner): it is left out.
 const CLEARANCE: f64 = 0.5;
+/// Cosine of the widest angle from −n of a neighbour that sets the depth: 53°, clear of
+/// both the 45° of a square lattice's corner (whose depth is then that of the edge
+/// particles beside it, so that its cell is a lattice cell) and the 60° of a hexagonal
+/// one — a neighbour exactly on the bound would make the depth hang on round-off.
+const INWARD: f64 = 0.6;
 /// Neighbours within this multiple of the nearest distance set the normal.
 const NEAR: f64 = 1.5;
 /// Widest angular gap between neighbours, in radians, of a particle inside the body.
@@ -131,7 +136,7 @@ fn offset(list: &NeighbourList, px: &[f64], py: &[f64], i: usize) -> Option<(f64
         let (dx, dy) = (px[j as usize] - xi, py[j as usize] - yi);
         let d = (dx * dx + dy * dy).sqrt();
         let inward = -(dx * nx + dy * ny);
-        if inward > std::f64::consts::FRAC_1_SQRT_2 * d {
+        if inward > INWARD * d {
             depth = depth.min(inward);
         }
     }

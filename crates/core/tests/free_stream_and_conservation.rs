@@ -130,3 +130,34 @@ fn same_bits_on_one_and_two_threads() {
     };
     assert_eq!(go(1), go(2));
 }
+
+#[test]
+fn a_copper_block_at_rest_with_free_corners_stays_at_rest() {
+    // A square block (20 × 20 particles) of the library's copper in free space: its
+    // surface and corner cells must not change while nothing moves (a solid turns a
+    // 1e-3 change of volume into 100 MPa). Planar and axisymmetric; 200 steps.
+    let copper = hefp_core::material::preset("copper").expect("copper").material();
+    for geometry in [Geometry::Planar, Geometry::Axisymmetric] {
+        let s = 4e-4;
+        let mut p = Particles::default();
+        for j in 0..20 {
+            for i in 0..20 {
+                let x = (i as f64 + 0.5) * s + if geometry == Geometry::Planar { -0.004 } else { 0.0 };
+                p.push(ParticleInit { x, y: (j as f64 + 0.5) * s - 0.004, rho: 8930.0, h: s, ..Default::default() });
+            }
+        }
+        let xmin = if geometry == Geometry::Planar { SideKind::Free } else { SideKind::Axis };
+        let lo = if geometry == Geometry::Planar { -0.01 } else { 0.0 };
+        let dom = Domain {
+            min: [lo, -0.01],
+            max: [0.01, 0.01],
+            sides: [xmin, SideKind::Free, SideKind::Free, SideKind::Free],
+        };
+        let mut sim = Simulation::new(geometry, dom, vec![copper.clone()], Numerics::default(), p);
+        run(&mut sim, 200);
+        let p = &sim.particles;
+        let vmax = p.vx.iter().chain(&p.vy).fold(0.0f64, |m, v| m.max(v.abs()));
+        let pmax = p.p.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(vmax < 1e-6 && pmax < 1.0, "{geometry:?}: |v| {vmax:e} m/s, |p| {pmax:e} Pa after 200 steps");
+    }
+}

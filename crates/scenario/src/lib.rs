@@ -35,7 +35,24 @@ use std::path::Path;
 pub const MAX_PARTICLES: usize = 20_000_000;
 
 /// Output fields that may be listed in `output.fields`, in their default order.
-pub const FIELDS: [&str; 9] = ["rho", "p", "e", "velocity", "c", "h", "material", "id", "speed"];
+pub const FIELDS: [&str; 16] = [
+    "rho",
+    "p",
+    "e",
+    "velocity",
+    "c",
+    "h",
+    "material",
+    "id",
+    "speed",
+    "temperature",
+    "plastic_strain",
+    "von_mises",
+    "sxx",
+    "syy",
+    "sxy",
+    "sqq",
+];
 
 /// Colour maps that pictures may use.
 pub const COLORMAPS: [&str; 7] = ["viridis", "inferno", "magma", "plasma", "cividis", "diverging", "qualitative"];

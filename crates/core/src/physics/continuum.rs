@@ -115,9 +115,30 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
             let (xi, yi, vxi, vyi, pi) = (pts.x[i], pts.y[i], pts.vx[i], pts.vy[i], pts.p[i]);
             let si = [pts.sxx[i], pts.syy[i], pts.sxy[i]];
             let (mut fx, mut fy, mut work, mut flux, mut dvol, mut wmax) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0f64);
+            // The velocity gradient of the stress rate, Green–Gauss over the cell's faces
+            // with the interface velocities, `∇w = (1/a) Σ_f l_f (w*_f − w_i) ⊗ n_f`: the
+            // same face velocities as the work, so that the stress power Σ S:D equals
+            // the work of the face tractions and elastic energy is neither made nor lost.
+            let mut gg = [0.0f64; 4];
             for f in cells.faces_of(i) {
                 if f.neighbour == VACUUM {
-                    continue; // zero traction, no work
+                    // Zero traction, no work. The face velocity is that of the acoustic
+                    // release into vacuum: Δu_n = −σ_nn/(ρc), Δu_t = −σ_nt/(ρ c_s).
+                    let (nx, ny, tx, ty) = (f.nx, f.ny, -f.ny, f.nx);
+                    let snn = si[0] * nx * nx + si[1] * ny * ny + 2.0 * si[2] * nx * ny - pi;
+                    let snt = (si[1] - si[0]) * nx * ny + si[2] * (nx * nx - ny * ny);
+                    let zn = pts.rho[i] * pts.c[i];
+                    let zs = pts.rho[i] * pts.cs[i];
+                    let dun = if zn > 0.0 { -snn / zn } else { 0.0 };
+                    let dut = if zs > 0.0 { -snt / zs } else { 0.0 };
+                    let (dux, duy) = (dun * nx + dut * tx, dun * ny + dut * ty);
+                    gg = [
+                        gg[0] + f.len * dux * nx,
+                        gg[1] + f.len * dux * ny,
+                        gg[2] + f.len * duy * nx,
+                        gg[3] + f.len * duy * ny,
+                    ];
+                    continue;
                 }
                 let j = f.neighbour as usize;
                 let (dx, dy) = (pts.x[j] - xi, pts.y[j] - yi);
@@ -177,6 +198,13 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                 work += f.area * (-pstar * du + tau * dvt);
                 flux += f.area * (-pstar * (ui + du) + tau * (vti + dvt));
                 dvol += f.area * du;
+                let (du_x, du_y) = (du * nx + dvt * tx, du * ny + dvt * ty);
+                gg = [
+                    gg[0] + f.len * du_x * nx,
+                    gg[1] + f.len * du_x * ny,
+                    gg[2] + f.len * du_y * nx,
+                    gg[3] + f.len * du_y * ny,
+                ];
                 wmax = wmax.max(w);
             }
             let hoop = if set.axisymmetric { vxi / xi } else { 0.0 };
@@ -195,12 +223,7 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
             *div = dvol / cells.volume[i];
             *approach = wmax;
             *ds = if set.shear[i] > 0.0 {
-                stress::rate(
-                    [g[2][i], g[3][i], g[4][i], g[5][i]],
-                    hoop,
-                    [si[0], si[1], si[2], set.sqq[i]],
-                    set.shear[i],
-                )
+                stress::rate(gg.map(|v| v / cells.area[i]), hoop, [si[0], si[1], si[2], set.sqq[i]], set.shear[i])
             } else {
                 [0.0; 4]
             };
