@@ -44,6 +44,15 @@ use crate::stencil::Stencils;
 use rayon::prelude::*;
 use std::f64::consts::PI;
 
+/// `g += l (Δw ⊗ n)`: one face's share of the Green–Gauss velocity gradient
+/// `[∂u/∂x, ∂u/∂y, ∂v/∂x, ∂v/∂y]`.
+fn add_outer(g: &mut [f64; 4], l: f64, (du, dv): (f64, f64), (nx, ny): (f64, f64)) {
+    g[0] += l * du * nx;
+    g[1] += l * du * ny;
+    g[2] += l * dv * nx;
+    g[3] += l * dv * ny;
+}
+
 /// Largest pressure change reconstructed from a particle to a face, in units of the
 /// particle's ρc² (for an ideal gas about 0.4 of its pressure).
 const RECONSTRUCTION: f64 = 0.3;
@@ -132,12 +141,7 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                     let dun = if zn > 0.0 { -snn / zn } else { 0.0 };
                     let dut = if zs > 0.0 { -snt / zs } else { 0.0 };
                     let (dux, duy) = (dun * nx + dut * tx, dun * ny + dut * ty);
-                    gg = [
-                        gg[0] + f.len * dux * nx,
-                        gg[1] + f.len * dux * ny,
-                        gg[2] + f.len * duy * nx,
-                        gg[3] + f.len * duy * ny,
-                    ];
+                    add_outer(&mut gg, f.len, (dux, duy), (nx, ny));
                     continue;
                 }
                 let j = f.neighbour as usize;
@@ -199,12 +203,7 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                 flux += f.area * (-pstar * (ui + du) + tau * (vti + dvt));
                 dvol += f.area * du;
                 let (du_x, du_y) = (du * nx + dvt * tx, du * ny + dvt * ty);
-                gg = [
-                    gg[0] + f.len * du_x * nx,
-                    gg[1] + f.len * du_x * ny,
-                    gg[2] + f.len * du_y * nx,
-                    gg[3] + f.len * du_y * ny,
-                ];
+                add_outer(&mut gg, f.len, (du_x, du_y), (nx, ny));
                 wmax = wmax.max(w);
             }
             let hoop = if set.axisymmetric { vxi / xi } else { 0.0 };
