@@ -61,7 +61,7 @@ fn noh_spherical_in_rz_plateau_and_shock_radius() {
 #[test]
 fn vacuum_expansion_converges_and_conserves_energy() {
     // Gas expanding into vacuum through a free surface, against the centred rarefaction:
-    // L1(ρ) over the wall-to-fan window falls by ≥ 1.6 per doubling (measured 1.79, 1.80),
+    // L1(ρ) over the wall-to-fan window falls by ≥ 1.6 per doubling (measured 1.77, 1.82),
     // and the only energy not conserved to round-off is the dual-energy switch in the
     // cold, fast front (|drift| < 1e-4).
     let runs: Vec<_> = [25, 50, 100].iter().map(|&n| verification::vacuum(n, 0.0).expect("vacuum runs")).collect();
@@ -76,7 +76,7 @@ fn vacuum_expansion_converges_and_conserves_energy() {
 #[test]
 fn vacuum_expansion_with_insertion_keeps_its_accuracy() {
     // Particles split where the gas thins out; the split must conserve energy and may
-    // not make the profile worse by more than half (measured: 1.32 times the error
+    // not make the profile worse by more than half (measured: 1.41 times the error
     // without insertion at 100 per unit length).
     let plain = verification::vacuum(100, 0.0).expect("vacuum runs");
     let split = verification::vacuum(100, 2.0).expect("vacuum with insertion runs");
@@ -88,23 +88,22 @@ fn vacuum_expansion_with_insertion_keeps_its_accuracy() {
 #[test]
 fn elastic_longitudinal_wave_speed_within_one_percent() {
     // Copper, uniaxial strain, 100 particles over 50 mm: c_L = √(c0² + 4G/(3ρ0)) = 4758.7 m/s
-    // (measured −0.87 %).
+    // (measured −0.41 %).
     let r = verification::elastic_wave(100, false).expect("runs");
     assert!((r.speed / r.exact - 1.0).abs() < 0.01, "c_L {} vs {}", r.speed, r.exact);
 }
 
 #[test]
 fn elastic_shear_wave_speed_within_one_percent() {
-    // Copper, 400 particles over 50 mm: c_s = √(G/ρ0) = 2311.2 m/s (measured −0.73 %;
-    // −1.9 % and −1.15 % at 100 and 200: the shear front converges at first order).
-    let r = verification::elastic_wave(400, true).expect("runs");
+    // Copper, 100 particles over 50 mm: c_s = √(G/ρ0) = 2311.2 m/s (measured −0.14 %).
+    let r = verification::elastic_wave(100, true).expect("runs");
     assert!((r.speed / r.exact - 1.0).abs() < 0.01, "c_s {} vs {}", r.speed, r.exact);
 }
 
 #[test]
 fn symmetric_copper_plate_impact_matches_the_hugoniot() {
-    // Cu on Cu at 500 m/s: u_p = 250 m/s within 1 % (measured 249.9), pressure within 3 %
-    // of ρ0 (c0 + s u_p) u_p = 9.627 GPa (measured +0.49 %, the strength's share).
+    // Cu on Cu at 500 m/s: u_p = 250 m/s within 1 % (measured 250.1), pressure within 3 %
+    // of ρ0 (c0 + s u_p) u_p = 9.627 GPa (measured +0.31 %, the strength's share).
     let r = verification::plate_impact(10, false).expect("runs");
     assert!((r.particle_velocity / r.exact_velocity - 1.0).abs() < 0.01, "u_p {}", r.particle_velocity);
     assert!((r.pressure / r.exact_pressure - 1.0).abs() < 0.03, "p {} vs {}", r.pressure, r.exact_pressure);
@@ -113,7 +112,7 @@ fn symmetric_copper_plate_impact_matches_the_hugoniot() {
 #[test]
 fn copper_onto_aluminium_matches_impedance_matching() {
     // Cu at 500 m/s onto Al 6061: impedance matching gives u_p = 352.8 m/s and
-    // 5.468 GPa; both within 3 % (measured −0.44 % and −0.97 %).
+    // 5.468 GPa; both within 3 % (measured −0.08 % and +0.33 %).
     let r = verification::plate_impact(10, true).expect("runs");
     assert!(
         (r.particle_velocity / r.exact_velocity - 1.0).abs() < 0.03,
