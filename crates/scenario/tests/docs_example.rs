@@ -14,17 +14,32 @@ fn the_documented_example_builds() {
     assert_eq!(sim.particles.len(), 3600);
 }
 
-/// The table of presets in `docs/scenarios.md` lists every preset with its density.
+/// The tables of presets in `docs/scenarios.md` list every preset: a gas with its
+/// density (last column), a metal with ρ0, c0, G0 and Y0 (columns 2–5, GPa for moduli).
 #[test]
 fn the_documented_presets_are_the_library() {
     let doc = include_str!("../../../docs/scenarios.md");
     let presets = hefp_core::material::presets();
+    let cells =
+        |row: &str| -> Vec<String> { row.split('|').map(|c| c.trim().to_string()).filter(|c| !c.is_empty()).collect() };
     for p in presets {
         let start = format!("| `{}` | ", p.name);
         let row = doc.lines().find(|l| l.starts_with(&start)).unwrap_or_else(|| panic!("no row for `{}`", p.name));
-        assert!(row.ends_with(&format!(" | {} |", p.reference_density)), "{row}: density {}", p.reference_density);
+        let c = cells(row);
+        let number = |k: usize| c[k].parse::<f64>().unwrap_or_else(|_| panic!("{row}: column {k}"));
+        if p.strength.is_none() {
+            assert!(row.ends_with(&format!(" | {} |", p.reference_density)), "{row}: density {}", p.reference_density);
+        } else {
+            let value = |name: &str| p.parameter(name).map(|q| q.value).unwrap_or(f64::NAN);
+            assert_eq!(number(1), p.reference_density, "{row}: rho0");
+            assert_eq!(number(2), value("c0"), "{row}: c0");
+            assert!((number(3) * 1e9 / value("shear_modulus") - 1.0).abs() < 1e-9, "{row}: G0");
+            assert!((number(4) * 1e9 / value("yield_stress") - 1.0).abs() < 1e-9, "{row}: Y0");
+        }
     }
-    let rows =
-        doc.lines().skip_while(|l| !l.starts_with("| `preset` | γ |")).skip(2).take_while(|l| l.starts_with('|'));
-    assert_eq!(rows.count(), presets.len(), "the table has rows for presets that do not exist");
+    let table = |header: &str| {
+        doc.lines().skip_while(|l| !l.starts_with(header)).skip(2).take_while(|l| l.starts_with('|')).count()
+    };
+    let rows = table("| `preset` | γ |") + table("| `preset` | ρ0, kg/m^3 |");
+    assert_eq!(rows, presets.len(), "the tables have rows for presets that do not exist");
 }
