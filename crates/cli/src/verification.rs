@@ -77,18 +77,11 @@ pub struct SodResult {
     pub profile: Vec<(f64, f64)>,
 }
 
-/// The common part of the planar slab problems: 4 particle rows periodic in y between
-/// x = 0 (a wall) and x = `length` (side `xmax`), one ideal gas with γ = 1.4.
-fn slab_text(
-    title: &str,
-    name: &str,
-    end_time: f64,
-    length: f64,
-    xmax: &str,
-    split_ratio: f64,
-    per_length: usize,
-) -> String {
-    let ly = 4.0 / per_length as f64;
+/// The common part of the planar slab problems: x from `x[0]` to `x[1]` between sides
+/// `sides` (xmin, xmax), 4 particle rows of spacing `s` periodic in y.
+fn slab_text(title: &str, name: &str, end_time: f64, x: [f64; 2], sides: [&str; 2], s: f64) -> String {
+    let ly = 4.0 * s;
+    let ([x0, x1], [xmin, xmax]) = (x, sides);
     format!(
         r#"# {title}
 [run]
@@ -96,13 +89,20 @@ name = "{name}"
 geometry = "planar"
 end_time = {end_time}
 [domain]
-min = [0.0, 0.0]
-max = [{length}, {ly}]
-xmin = "wall"
+min = [{x0}, 0.0]
+max = [{x1}, {ly}]
+xmin = "{xmin}"
 xmax = "{xmax}"
 ymin = "periodic"
 ymax = "periodic"
-[numerics.cloud]
+"#
+    )
+}
+
+/// The gas of the slab problems (γ = 1.4) and the insertion rule.
+fn slab_gas(split_ratio: f64) -> String {
+    format!(
+        r#"[numerics.cloud]
 split_ratio = {split_ratio}
 [[material]]
 name = "gas"
@@ -145,7 +145,9 @@ fn slab_body(name: &str, x0: f64, x1: f64, density: f64, pressure: f64, per_leng
 }
 
 pub fn sod_text(per_length: usize) -> String {
-    slab_text("Sod's shock tube (Sod 1978) as a planar slab.", "sod", 0.2, 1.0, "wall", 0.0, per_length)
+    let s = 1.0 / per_length as f64;
+    slab_text("Sod's shock tube (Sod 1978) as a planar slab.", "sod", 0.2, [0.0, 1.0], ["wall", "wall"], s)
+        + &slab_gas(0.0)
         + &slab_body("left", 0.0, 0.5, 1.0, 1.0, per_length)
         + &slab_body("right", 0.5, 1.0, 0.125, 0.1, per_length)
 }
@@ -349,7 +351,8 @@ pub struct VacuumResult {
 /// through a free surface at x = 1: a planar slab, t = 0.25.
 pub fn vacuum_text(per_length: usize, split_ratio: f64) -> String {
     let title = "Expansion of a gas into vacuum (the centred rarefaction, Toro §4.6), planar slab.";
-    slab_text(title, "vacuum", 0.25, 4.0, "free", split_ratio, per_length)
+    slab_text(title, "vacuum", 0.25, [0.0, 4.0], ["wall", "free"], 1.0 / per_length as f64)
+        + &slab_gas(split_ratio)
         + &slab_body("gas", 0.0, 1.0, 1.0, 1.0, per_length)
 }
 
@@ -445,7 +448,6 @@ fn crossing(profile: &[(f64, f64)], level: f64) -> f64 {
 /// move at ±0.5 m/s along y; the two shear fronts run apart at `c_s = √(G/ρ0)`.
 pub fn elastic_wave(per_length: usize, shear: bool) -> Result<WaveResult> {
     let s = 0.05 / per_length as f64;
-    let ly = 4.0 * s;
     let end = 5e-6;
     let body = |name, x0, x1, velocity| {
         SlabBody { name, material: "copper", x: [x0, x1], density: 8930.0, pressure: 0.0, velocity }.text(s)
@@ -455,21 +457,9 @@ pub fn elastic_wave(per_length: usize, shear: bool) -> Result<WaveResult> {
     } else {
         body("slab", 0.0, 0.05, [-1.0, 0.0])
     };
-    let text = format!(
-        r#"# Elastic wave in a copper slab.
-[run]
-name = "elastic_wave"
-geometry = "planar"
-end_time = {end}
-[domain]
-min = [0.0, 0.0]
-max = [0.05, {ly}]
-xmin = "wall"
-xmax = "free"
-ymin = "periodic"
-ymax = "periodic"
-{COPPER}{bodies}"#
-    );
+    let text = slab_text("Elastic wave in a copper slab.", "elastic_wave", end, [0.0, 0.05], ["wall", "free"], s)
+        + COPPER
+        + &bodies;
     let scenario = Scenario::parse(&text, "elastic_wave.toml").map_err(|e| anyhow!("{e}"))?;
     let mut sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
     // The front at half time and at the end: the speed is their difference over the
@@ -513,19 +503,16 @@ pub fn plate_impact(per_mm: usize, aluminium_target: bool) -> Result<ImpactResul
     let up = impedance_match(Hugoniot::COPPER, target, 500.0);
     let target_name = if aluminium_target { "aluminium_6061" } else { "copper" };
     let s = 1e-3 / per_mm as f64;
-    let ly = 4.0 * s;
+    let header = slab_text(
+        "Plate impact: a copper flyer at 500 m/s.",
+        "plate_impact",
+        1e-6,
+        [-0.006, 0.012],
+        ["free", "free"],
+        s,
+    );
     let text = format!(
-        r#"# Plate impact: a copper flyer at 500 m/s.
-[run]
-name = "plate_impact"
-geometry = "planar"
-end_time = 1e-6
-[domain]
-min = [-0.006, 0.0]
-max = [0.012, {ly}]
-ymin = "periodic"
-ymax = "periodic"
-{COPPER}{target_text}{flyer}{target_body}"#,
+        r#"{header}{COPPER}{target_text}{flyer}{target_body}"#,
         flyer = SlabBody {
             name: "flyer",
             material: "copper",
