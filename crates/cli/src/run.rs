@@ -242,8 +242,7 @@ impl RunPlan {
 pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Result<RunSummary> {
     let started = SystemTime::now();
     let wall = Instant::now();
-    let mut w =
-        Writer {
+    let mut w = Writer {
         dir,
         plan,
         series: Vec::new(),

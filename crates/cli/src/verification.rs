@@ -593,12 +593,8 @@ pub fn spall(per_mm: usize, m: SpallMaterial) -> Result<SpallResult> {
     let body = |name, x: [f64; 2], u| {
         SlabBody { name, material: m.name, x, density: m.rho0, pressure: 0.0, velocity: [u, 0.0] }.text(s)
     };
-    let text = format!(
-        "{header}{}{}{}",
-        m.toml,
-        body("flyer", [-flyer, 0.0], speed),
-        body("target", [0.0, target], 0.0)
-    );
+    let text =
+        format!("{header}{}{}{}", m.toml, body("flyer", [-flyer, 0.0], speed), body("target", [0.0, target], 0.0));
     let scenario = Scenario::parse(&text, "spall.toml").map_err(|e| anyhow!("{e}"))?;
     let mut sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
     // The rear surface: the target's last column of particles; and where each
@@ -622,7 +618,8 @@ pub fn spall(per_mm: usize, m: SpallMaterial) -> Result<SpallResult> {
         let u = on_rear.iter().map(|&i| p.vx[i]).sum::<f64>() / on_rear.len().max(1) as f64;
         record.push((sim.time, u));
     }
-    let (k_peak, peak) = record.iter().enumerate().fold((0, f64::MIN), |b, (k, r)| if r.1 > b.1 { (k, r.1) } else { b });
+    let (k_peak, peak) =
+        record.iter().enumerate().fold((0, f64::MIN), |b, (k, r)| if r.1 > b.1 { (k, r.1) } else { b });
     // The pull-back: the lowest velocity after the peak before the spall signal lifts
     // the surface again (by more than 5 % of the peak; smaller ripples are the
     // elastic–plastic ringing of the release).
@@ -634,9 +631,8 @@ pub fn spall(per_mm: usize, m: SpallMaterial) -> Result<SpallResult> {
         pullback_minimum = pullback_minimum.min(u);
     }
     let p = &sim.particles;
-    let (i_max, porosity) = (0..p.len())
-        .map(|i| (i, p.rho[i] * p.crack[i]))
-        .fold((0, 0.0), |b, (i, v)| if v > b.1 { (i, v) } else { b });
+    let (i_max, porosity) =
+        (0..p.len()).map(|i| (i, p.rho[i] * p.crack[i])).fold((0, 0.0), |b, (i, v)| if v > b.1 { (i, v) } else { b });
     let (rho0, cb) = (m.rho0, m.bulk_sound_speed);
     Ok(SpallResult {
         per_mm,
@@ -697,6 +693,116 @@ pub const SPALL: [(SpallMaterial<'static>, [f64; 2]); 4] = [
         [4.0e9, 7.0e9],
     ),
 ];
+
+#[derive(Clone, Debug)]
+pub struct ObjectivityResult {
+    pub across: usize,
+    /// Angle the spinning disk turned through (rad).
+    pub angle: f64,
+    /// Σ m S:S of the spinning disk over that of its resting twin, minus one.
+    pub invariant_change: f64,
+    /// RMS difference of the spinning disk's deviators from the resting twin's rotated
+    /// by the angle, relative to the twin's RMS deviator; and the same unrotated (what a
+    /// rate without the Jaumann terms would give).
+    pub component_error: f64,
+    pub unrotated_error: f64,
+    /// Σ m S:S of the resting twin at the end over its start: the scheme's own decay of
+    /// the residual stress, which the comparison with the twin takes out.
+    pub resting_decay: f64,
+}
+
+/// Objectivity: two elastic disks (radius 10 mm, `across` particles across the radius)
+/// carrying the same self-equilibrated deviator, one at rest and one spun as a rigid
+/// body through `angle`. The deviator, in polar components, is
+/// `S_rr = A (1 − q)³`, `S_θθ = A (1 − q)² (1 − 7q)`, `S_qq = −(S_rr + S_θθ)`,
+/// `q = r²/r0²`, zero beyond r0 = 0.8 R, with zero pressure: `σ_θθ = d(r σ_rr)/dr`, so
+/// the disk is in equilibrium and the jagged rim of the lattice carries no stress.
+/// A = 0.2 G; the rim moves at 40 m/s, and the centrifugal stress it needs, about
+/// `0.4 ρ v²`, is 0.3 % of A. The scheme is invariant under rotations of the cloud, so
+/// the spinning disk's deviator must be the resting one's turned with the body,
+/// `S(t) = R S_rest(t) Rᵀ`: comparing with the twin takes out the scheme's slow decay of
+/// a residual stress (first order in the stencil's third derivatives). The material
+/// (ρ0 = 1000 kg/m³, c0 = 1 km/s, G = 1 GPa, never yielding) makes the run short.
+pub fn objectivity(across: usize, angle: f64) -> Result<ObjectivityResult> {
+    let (radius, rho0, c0, g) = (0.01f64, 1000.0f64, 1000.0f64, 1e9f64);
+    let (a, rim_speed, r0) = (0.2 * g, 40.0, 0.8 * radius);
+    let omega = rim_speed / radius;
+    let end = angle / omega;
+    let s = radius / across as f64;
+    let ss = |t: [f64; 4]| t[0] * t[0] + t[1] * t[1] + 2.0 * t[2] * t[2] + t[3] * t[3];
+    let deviator = |p: &hefp_core::particles::Particles, i: usize| [p.sxx[i], p.syy[i], p.sxy[i], p.sqq[i]];
+    let invariant =
+        |p: &hefp_core::particles::Particles| (0..p.len()).map(|i| p.mass[i] * ss(deviator(p, i))).sum::<f64>();
+    // The disk, run to the end; and its Σ m S:S at the start.
+    let build = |spin: f64| -> Result<(Simulation, f64)> {
+        let text = format!(
+            r#"# Objectivity: a disk with a residual deviator, in rigid rotation or at rest.
+[run]
+name = "objectivity"
+geometry = "planar"
+end_time = {end}
+[[material]]
+name = "elastic"
+eos = {{ type = "mie_gruneisen", rho0 = {rho0}, c0 = {c0}, s = 0.0, gamma0 = 0.0 }}
+strength = {{ type = "elastic_plastic", shear_modulus = {g}, yield_stress = 1e15 }}
+[[body]]
+name = "disk"
+material = "elastic"
+shape = {{ type = "disk", center = [0.0, 0.0], radius = {radius} }}
+lattice = {{ type = "hexagonal", spacing = {s} }}
+state = {{ density = {rho0}, pressure = 0.0, velocity = {{ gradient = [[0.0, {w}], [{spin}, 0.0]], center = [0.0, 0.0] }} }}
+"#,
+            w = -spin
+        );
+        let scenario = Scenario::parse(&text, "objectivity.toml").map_err(|e| anyhow!("{e}"))?;
+        let mut sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
+        let p = &mut sim.particles;
+        for i in 0..p.len() {
+            let (x, y) = (p.x[i], p.y[i]);
+            let q = ((x * x + y * y) / (r0 * r0)).min(1.0);
+            let (srr, stt) = (a * (1.0 - q).powi(3), a * (1.0 - q).powi(2) * (1.0 - 7.0 * q));
+            let (sn, c) = y.atan2(x).sin_cos();
+            (p.sxx[i], p.syy[i], p.sxy[i], p.sqq[i]) =
+                (srr * c * c + stt * sn * sn, srr * sn * sn + stt * c * c, (srr - stt) * c * sn, -(srr + stt));
+        }
+        let start = invariant(&sim.particles);
+        while sim.time < end {
+            sim.step(end).map_err(|e| anyhow!("objectivity: {e}"))?;
+        }
+        Ok((sim, start))
+    };
+    let ((rest, start), (spun, _)) = (build(0.0)?, build(omega)?);
+    let (pr, ps) = (&rest.particles, &spun.particles);
+    if pr.len() != ps.len() || pr.id != ps.id {
+        return Err(anyhow!("objectivity: the two disks' particles differ ({} and {})", pr.len(), ps.len()));
+    }
+    let turned = omega * spun.time;
+    let (c, sn) = (turned.cos(), turned.sin());
+    let (mut e_rot, mut e_fixed, mut norm) = (0.0, 0.0, 0.0);
+    for i in 0..pr.len() {
+        let r = deviator(pr, i);
+        // R S Rᵀ in the plane; the out-of-plane component is unchanged.
+        let rot = [
+            c * c * r[0] - 2.0 * c * sn * r[2] + sn * sn * r[1],
+            sn * sn * r[0] + 2.0 * c * sn * r[2] + c * c * r[1],
+            c * sn * (r[0] - r[1]) + (c * c - sn * sn) * r[2],
+            r[3],
+        ];
+        let now = deviator(ps, i);
+        let m = pr.mass[i];
+        e_rot += m * ss(std::array::from_fn(|k| now[k] - rot[k]));
+        e_fixed += m * ss(std::array::from_fn(|k| now[k] - r[k]));
+        norm += m * ss(r);
+    }
+    Ok(ObjectivityResult {
+        across,
+        angle: turned,
+        invariant_change: invariant(ps) / invariant(pr) - 1.0,
+        component_error: (e_rot / norm).sqrt(),
+        unrotated_error: (e_fixed / norm).sqrt(),
+        resting_decay: invariant(pr) / start,
+    })
+}
 
 #[derive(Clone, Debug)]
 pub struct SplitWaveResult {

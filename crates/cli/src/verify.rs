@@ -273,6 +273,8 @@ pub fn run(out: &Path, quick: bool) -> Result<()> {
     atomic::write(&out.join("report.md"), md.as_bytes())?;
     split_wave(&mut md, scale)?;
     atomic::write(&out.join("report.md"), md.as_bytes())?;
+    objectivity(&mut md, scale)?;
+    atomic::write(&out.join("report.md"), md.as_bytes())?;
     taylor(&mut md, out, scale)?;
     atomic::write(&out.join("report.md"), md.as_bytes())?;
     print!("{md}");
@@ -288,7 +290,8 @@ fn spall(md: &mut String, out: &Path, scale: usize) -> Result<()> {
         for n in [10 / scale, 20 / scale] {
             let r = verification::spall(n, m)?;
             if n == 20 / scale {
-                ok &= (lo..=hi).contains(&r.spall_strength) && (r.spall_depth - r.theory_depth).abs() <= 1e-3 / n as f64;
+                ok &=
+                    (lo..=hi).contains(&r.spall_strength) && (r.spall_depth - r.theory_depth).abs() <= 1e-3 / n as f64;
             }
             writeln!(
                 md,
@@ -321,14 +324,38 @@ fn spall(md: &mut String, out: &Path, scale: usize) -> Result<()> {
     Ok(())
 }
 
+/// Objectivity: a disk with a residual deviator spun through a quarter turn, against
+/// its resting twin.
+fn objectivity(md: &mut String, scale: usize) -> Result<()> {
+    writeln!(md, "## Objectivity, an elastic disk (R = 10 mm) with a self-equilibrated deviator spun through 90° at a rim speed of 40 m/s\n\nCompared with the same disk at rest over the same time, which takes out the scheme's own slow decay of a residual stress: Σ m S:S of the spinning disk against the resting one, and the RMS difference of the deviators from the resting ones turned with the body (and unturned: what a rate without the Jaumann terms would give).\n\n| particles across R | S:S against the resting twin | components, turned | unturned | resting disk's Σ m S:S, end over start |\n|---:|---:|---:|---:|---:|")?;
+    let mut ok = true;
+    for n in [10 / scale, 20 / scale] {
+        let r = verification::objectivity(n, 0.5 * std::f64::consts::PI)?;
+        ok &= r.invariant_change.abs() <= 0.01;
+        writeln!(
+            md,
+            "| {n} | {:+.2} % | {:.1} % | {:.0} % | {:.3} |",
+            100.0 * r.invariant_change,
+            100.0 * r.component_error,
+            100.0 * r.unrotated_error,
+            r.resting_decay
+        )?;
+    }
+    writeln!(md, "\nTarget: S:S within 1 %: {}\n", pass(ok))?;
+    Ok(())
+}
+
 /// Elastic–plastic wave splitting in aluminium (elastic–perfectly plastic).
 fn split_wave(md: &mut String, scale: usize) -> Result<()> {
     writeln!(md, "## Elastic–plastic wave splitting, aluminium 6061 as elastic–perfectly plastic (G 27.6 GPa, Y 0.29 GPa), 200 m/s onto a wall (50 mm slab, t = 2 → 5 µs)\n\nHEL: the precursor's plateau σ_x = p − S_xx; exact: the Mie–Grüneisen EOS at the yield strain (linear elasticity gives (1 − ν)/(1 − 2ν) Y). Speeds relative to the unshocked material; the plastic wave's from the Rankine–Hugoniot jump out of the precursor's state.\n\n| particles per 50 mm | HEL, GPa | exact | linear | error | plastic wave, m/s | exact | error | precursor, m/s | c_L | error |\n|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")?;
     let mut last = None;
     for n in [100 / scale, 200 / scale, 400 / scale] {
         let r = verification::split_wave(n)?;
-        let (eh, ep, ee) =
-            (r.hel / r.hel_exact - 1.0, r.plastic_speed / r.plastic_speed_exact - 1.0, r.elastic_speed / r.elastic_speed_exact - 1.0);
+        let (eh, ep, ee) = (
+            r.hel / r.hel_exact - 1.0,
+            r.plastic_speed / r.plastic_speed_exact - 1.0,
+            r.elastic_speed / r.elastic_speed_exact - 1.0,
+        );
         writeln!(
             md,
             "| {n} | {:.4} | {:.4} | {:.4} | {:+.2} % | {:.0} | {:.0} | {:+.2} % | {:.0} | {:.0} | {:+.2} % |",
@@ -346,7 +373,12 @@ fn split_wave(md: &mut String, scale: usize) -> Result<()> {
         last = Some((eh, ep));
     }
     let (eh, ep) = last.ok_or_else(|| anyhow!("no run"))?;
-    writeln!(md, "\nTargets at the finest run: HEL within 5 %: {}; plastic wave within 3 %: {}\n", pass(eh.abs() <= 0.05), pass(ep.abs() <= 0.03))?;
+    writeln!(
+        md,
+        "\nTargets at the finest run: HEL within 5 %: {}; plastic wave within 3 %: {}\n",
+        pass(eh.abs() <= 0.05),
+        pass(ep.abs() <= 0.03)
+    )?;
     Ok(())
 }
 

@@ -18,9 +18,9 @@ fn run(sim: &mut Simulation, end: f64) {
 /// Mass and momentum of one body.
 fn body_momentum(sim: &Simulation, body: u32) -> (f64, f64, f64) {
     let p = &sim.particles;
-    (0..p.len()).filter(|&i| p.body[i] == body).fold((0.0, 0.0, 0.0), |(m, px, py), i| {
-        (m + p.mass[i], px + p.mass[i] * p.vx[i], py + p.mass[i] * p.vy[i])
-    })
+    (0..p.len())
+        .filter(|&i| p.body[i] == body)
+        .fold((0.0, 0.0, 0.0), |(m, px, py), i| (m + p.mass[i], px + p.mass[i] * p.vx[i], py + p.mass[i] * p.vy[i]))
 }
 
 const MATERIALS: &str = r#"

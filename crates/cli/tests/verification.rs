@@ -160,7 +160,32 @@ fn elastic_plastic_wave_splitting_at_the_hel_and_hugoniot_speed() {
         r.plastic_speed,
         r.plastic_speed_exact
     );
-    assert!((r.elastic_speed / r.elastic_speed_exact - 1.0).abs() < 0.01, "precursor {} vs {} m/s", r.elastic_speed, r.elastic_speed_exact);
+    assert!(
+        (r.elastic_speed / r.elastic_speed_exact - 1.0).abs() < 0.01,
+        "precursor {} vs {} m/s",
+        r.elastic_speed,
+        r.elastic_speed_exact
+    );
+}
+
+/// Objectivity (solids issue §8): a disk carrying a self-equilibrated deviator, spun
+/// through 45° at 10 particles across its radius, keeps Σ m S:S within 1 % of its
+/// resting twin's (−0.36 % measured) while its deviators turn with it: they differ from
+/// the twin's turned ones by 2.0 % RMS, from the unturned ones by 10 %.
+#[test]
+fn a_spinning_disk_keeps_its_stress_invariant_and_turns_its_components() {
+    let r = verification::objectivity(10, 0.25 * std::f64::consts::PI).expect("runs");
+    assert!(
+        r.invariant_change.abs() < 0.01,
+        "S:S changed by {:+.2} % against the resting disk",
+        100.0 * r.invariant_change
+    );
+    assert!(r.component_error < 0.1, "components {:.1} % RMS off the turned ones", 100.0 * r.component_error);
+    assert!(
+        r.unrotated_error > 3.0 * r.component_error,
+        "components {:.1} % off the unturned ones",
+        100.0 * r.unrotated_error
+    );
 }
 
 /// Taylor anvil (solids issue §8): the gallery's copper rod at 190 m/s, at the coarse

@@ -159,7 +159,12 @@ mod tests {
         let p = linear_solid(rho);
         let vc = CU.advance(0.0, 1.0, 1.0 / rho, &p);
         assert!(vc > 0.0);
-        assert!((p(vc).abs() - CU.threshold(vc)).abs() < 1e-6 * CU.sigma0, "p {} threshold {}", p(vc), CU.threshold(vc));
+        assert!(
+            (p(vc).abs() - CU.threshold(vc)).abs() < 1e-6 * CU.sigma0,
+            "p {} threshold {}",
+            p(vc),
+            CU.threshold(vc)
+        );
         // A short step is the explicit rate to first order.
         let dt = 1e-12;
         let small = CU.advance(0.0, dt, 1.0 / rho, &p);

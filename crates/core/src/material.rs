@@ -40,7 +40,14 @@ pub const ROOM_TEMPERATURE: f64 = 300.0;
 impl Material {
     /// A fluid: an EOS alone.
     pub fn fluid(name: impl Into<String>, eos: Eos) -> Self {
-        Material { name: name.into(), eos, strength: Strength::None, viscosity: None, specific_heat: None, cracks: None }
+        Material {
+            name: name.into(),
+            eos,
+            strength: Strength::None,
+            viscosity: None,
+            specific_heat: None,
+            cracks: None,
+        }
     }
 
     /// Temperature (K) at specific internal energy `e` (J/kg); room temperature

@@ -438,7 +438,14 @@ impl Simulation {
         // Corrector: Heun's mean of the two rates, from the saved start.
         let predicted = std::mem::take(&mut self.particles);
         self.particles = self.work.saved.clone();
-        advance(&mut self.particles, &self.work.saved, &predicted, &[&self.work.rates0, &self.work.rates1], &self.work.gas, dt);
+        advance(
+            &mut self.particles,
+            &self.work.saved,
+            &predicted,
+            &[&self.work.rates0, &self.work.rates1],
+            &self.work.gas,
+            dt,
+        );
         relax_stress(&mut self.particles, &self.work.saved, &self.materials, dt);
         grow_cracks(&mut self.particles, &self.work.saved, &self.materials, dt);
         self.work.saved = predicted;
@@ -660,7 +667,8 @@ fn grow_cracks(out: &mut Particles, start: &Particles, materials: &[Material], d
         |(i, (crack, &rho, &e, &m))| {
             let mat = &materials[m as usize];
             if let Some(cr) = &mat.cracks {
-                *crack = cr.advance(start.crack[i], dt, 1.0 / rho, |vc| mat.eos.pressure(damage::solid_density(rho, vc), e));
+                *crack =
+                    cr.advance(start.crack[i], dt, 1.0 / rho, |vc| mat.eos.pressure(damage::solid_density(rho, vc), e));
             }
         },
     );

@@ -442,7 +442,8 @@ impl Check<'_> {
                         } else {
                             format!("expected the name of an earlier body: {}", listed(&names, "or"))
                         };
-                        return Err(self.error(&path.key("part_of"), format!("no earlier body is called `{other}`: {expected}")));
+                        return Err(self
+                            .error(&path.key("part_of"), format!("no earlier body is called `{other}`: {expected}")));
                     }
                 },
             };
@@ -787,7 +788,10 @@ impl Check<'_> {
             }
             Some(schema::Velocity::Linear(l)) => {
                 let g = &at.key("gradient");
-                let rows = [self.point(&g.index(0), l.gradient[0], "velocity gradient in 1/s")?, self.point(&g.index(1), l.gradient[1], "velocity gradient in 1/s")?];
+                let rows = [
+                    self.point(&g.index(0), l.gradient[0], "velocity gradient in 1/s")?,
+                    self.point(&g.index(1), l.gradient[1], "velocity gradient in 1/s")?,
+                ];
                 let center = self.point(&at.key("center"), l.center, "coordinate in m")?;
                 if geometry.is_axisymmetric() && (center[0] != 0.0 || rows[0][1] != 0.0) {
                     let (field, msg) = if center[0] != 0.0 {

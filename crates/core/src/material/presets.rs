@@ -193,7 +193,8 @@ const CRC: &str = "CRC Handbook of Chemistry and Physics, c_p at 300 K (for c_v)
 /// The crack parameters: calibrated here (no published set, materials.md) so that
 /// `hefp verify`'s symmetric spall problem gives a pull-back spall strength
 /// ½ ρ0 c_b Δu_fs in the middle of experiments.md's range (docs/verification.md).
-const CALIBRATED: &str = "calibrated against the spall strengths of shared/data/experiments.md (hefp verify, spall) [D]";
+const CALIBRATED: &str =
+    "calibrated against the spall strengths of shared/data/experiments.md (hefp verify, spall) [D]";
 
 impl Metal {
     fn preset(&self) -> Preset {

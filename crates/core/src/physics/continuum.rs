@@ -10,10 +10,11 @@
 //! The sums run over the faces of particle i's cell ([`crate::cells`]), each shared with
 //! one neighbour; `t*_f = σ*_nn n + σ*_nt t` is the traction of the interface state of
 //! the pair, `w*_f` its velocity. Normal part: the acoustic two-shock state of
-//! [`super::pair_flux`] between the two particles' normal stresses `p − n·S·n`,
+//! [`super::pair_flux`] between the two particles' normal stresses `p − n·S·n`, p and S
 //! reconstructed to the pair's midpoint with their least-squares gradients (spec §1.3;
 //! limited, second order); it carries the pair viscosity. Tangential part: the
-//! acoustic state of the shear wave, with impedances `ρ c_s`:
+//! acoustic state of the shear wave between the reconstructed `t·S·n`, with impedances
+//! `ρ c_s`:
 //!
 //! ```text
 //!   σ*_nt = (Z_R σ_L + Z_L σ_R + Z_L Z_R (v_R − v_L)) / (Z_L + Z_R),   σ = t·S·n
@@ -82,26 +83,45 @@ pub struct Rates {
 
 impl Rates {
     pub fn resize(&mut self, n: usize) {
-        for v in [&mut self.ax, &mut self.ay, &mut self.de, &mut self.de_total, &mut self.div, &mut self.dvolume, &mut self.approach] {
+        for v in [
+            &mut self.ax,
+            &mut self.ay,
+            &mut self.de,
+            &mut self.de_total,
+            &mut self.div,
+            &mut self.dvolume,
+            &mut self.approach,
+        ] {
             v.resize(n, 0.0);
         }
         self.ds.resize(n, [0.0; 4]);
     }
 }
 
-/// Least-squares gradients of pressure and velocity at the real particles, then mirrored
-/// onto the images.
+/// Least-squares gradients of pressure, velocity and (outside gases) the stress deviator
+/// at the real particles, then mirrored onto the images.
 pub fn gradients(list: &NeighbourList, st: &Stencils, pts: &mut Points) {
     let n = pts.n_real;
-    let [gpx, gpy, gxx, gxy, gyx, gyy] = &mut pts.grad;
-    let (p, vx, vy) = (&pts.p, &pts.vx, &pts.vy);
+    let [gpx, gpy, gxx, gxy, gyx, gyy, rest @ ..] = &mut pts.grad;
+    let [sxxx, sxxy, syyx, syyy, sxyx, sxyy] = rest;
+    let (p, vx, vy, gas) = (&pts.p, &pts.vx, &pts.vy, &pts.gas);
+    let (sxx, syy, sxy) = (&pts.sxx, &pts.syy, &pts.sxy);
     (&mut gpx[..n], &mut gpy[..n], &mut gxx[..n], &mut gxy[..n], &mut gyx[..n], &mut gyy[..n])
         .into_par_iter()
+        .zip((&mut sxxx[..n], &mut sxxy[..n], &mut syyx[..n], &mut syyy[..n], &mut sxyx[..n], &mut sxyy[..n]))
         .enumerate()
-        .for_each(|(i, (a, b, c, d, e, f))| {
+        .for_each(|(i, ((a, b, c, d, e, f), s))| {
             (*a, *b) = st.gradient(list, i, p);
             (*c, *d) = st.gradient(list, i, vx);
             (*e, *f) = st.gradient(list, i, vy);
+            let (s0, s1, s2, s3, s4, s5) = s;
+            if gas[i] {
+                (*s0, *s1, *s2, *s3, *s4, *s5) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+            } else {
+                (*s0, *s1) = st.gradient(list, i, sxx);
+                (*s2, *s3) = st.gradient(list, i, syy);
+                (*s4, *s5) = st.gradient(list, i, sxy);
+            }
         });
     pts.gradients_to_images();
 }
@@ -139,7 +159,11 @@ fn contact(pts: &Points, i: usize, j: usize, f: &Face, q: Viscosity) -> ContactF
     let unit = |k: usize| {
         let (x, y) = (pts.contact_normal[0][k], pts.contact_normal[1][k]);
         let r = x.hypot(y);
-        if r > 0.0 { (x / r, y / r, r) } else { (0.0, 0.0, 0.0) }
+        if r > 0.0 {
+            (x / r, y / r, r)
+        } else {
+            (0.0, 0.0, 0.0)
+        }
     };
     let ((ax, ay, ra), (bx, by, rb)) = (unit(i), unit(j));
     let (mx, my) = if ra > 0.0 && ra < FLATTER * rb {
@@ -150,10 +174,10 @@ fn contact(pts: &Points, i: usize, j: usize, f: &Face, q: Viscosity) -> ContactF
         (ax - bx, ay - by)
     };
     let norm = mx.hypot(my);
-    let (nx, ny) = if norm > 0.0 && (mx * f.nx + my * f.ny) > 0.5 * norm { (mx / norm, my / norm) } else { (f.nx, f.ny) };
-    let normal_stress = |k: usize| {
-        pts.p[k] - (pts.sxx[k] * nx * nx + pts.syy[k] * ny * ny + 2.0 * pts.sxy[k] * nx * ny)
-    };
+    let (nx, ny) =
+        if norm > 0.0 && (mx * f.nx + my * f.ny) > 0.5 * norm { (mx / norm, my / norm) } else { (f.nx, f.ny) };
+    let normal_stress =
+        |k: usize| pts.p[k] - (pts.sxx[k] * nx * nx + pts.syy[k] * ny * ny + 2.0 * pts.sxy[k] * nx * ny);
     let (ui, uj) = (pts.vx[i] * nx + pts.vy[i] * ny, pts.vx[j] * nx + pts.vy[j] * ny);
     let own = normal_stress(i);
     let left = Side { p: own, u: ui, rho: pts.rho[i], c: pts.c[i], s: pts.shock_slope[i] };
@@ -233,7 +257,16 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
     let n = pts.n_real;
     out.resize(n);
     let g = &pts.grad;
-    (&mut out.ax, &mut out.ay, &mut out.de, &mut out.de_total, &mut out.div, &mut out.dvolume, &mut out.approach, &mut out.ds)
+    (
+        &mut out.ax,
+        &mut out.ay,
+        &mut out.de,
+        &mut out.de_total,
+        &mut out.div,
+        &mut out.dvolume,
+        &mut out.approach,
+        &mut out.ds,
+    )
         .into_par_iter()
         .enumerate()
         .for_each(|(i, (ax, ay, de, de_total, div, dvolume, approach, ds))| {
@@ -287,11 +320,25 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                 // Normal and shear stress of each side on the face: n·S·n and t·S·n.
                 let nn = |s: [f64; 3]| s[0] * nx * nx + s[1] * ny * ny + 2.0 * s[2] * nx * ny;
                 let tn = |s: [f64; 3]| (s[1] - s[0]) * nx * ny + s[2] * (nx * nx - ny * ny);
-                let (mut pl, mut pr) = (pi - nn(si), pts.p[j] - nn(sj));
-                let own = pl;
+                let half = |gi: f64, gj: f64, di: f64| (0.5 * limited(gi, di), 0.5 * limited(gj, di));
+                // The deviator of each side at the midpoint, limited as the pressure
+                // below. Taken at the particles it leaves a jump of h ∇S at every face,
+                // which the acoustic states turn into face velocities: a disk holding a
+                // residual stress in equilibrium lost 57 % of its S:S in 200 steps (42 %
+                // with the reconstruction), and spinning, its rim tore.
+                let (mut sl, mut sr) = (si, sj);
+                if set.second_order {
+                    for k in 0..3 {
+                        let (gx, gy) = (6 + 2 * k, 7 + 2 * k);
+                        let (a, b) = half(g[gx][i] * dx + g[gy][i] * dy, g[gx][j] * dx + g[gy][j] * dy, sj[k] - si[k]);
+                        sl[k] += a;
+                        sr[k] -= b;
+                    }
+                }
+                let own = pi - nn(si);
+                let (mut pl, mut pr) = (pi - nn(sl), pts.p[j] - nn(sr));
                 let (mut vxl, mut vyl, mut vxr, mut vyr) = (vxi, vyi, pts.vx[j], pts.vy[j]);
                 if set.second_order {
-                    let half = |gi: f64, gj: f64, di: f64| (0.5 * limited(gi, di), 0.5 * limited(gj, di));
                     let (a, b) = half(g[0][i] * dx + g[1][i] * dy, g[0][j] * dx + g[1][j] * dy, pts.p[j] - pi);
                     // In a pair moving apart, at most RECONSTRUCTION ρc² either way: a cold,
                     // thin particle expanding beside a steep rise of pressure must not see the
@@ -322,7 +369,7 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                 // Shear: the acoustic state of the tangential wave (zero in a fluid).
                 let (zl, zr) = (pts.rho[i] * pts.cs[i], pts.rho[j] * pts.cs[j]);
                 let (vl, vr) = (vxl * tx + vyl * ty, vxr * tx + vyr * ty);
-                let (taul, taur) = (tn(si), tn(sj));
+                let (taul, taur) = (tn(sl), tn(sr));
                 let vti = vxi * tx + vyi * ty;
                 let (tau, dvt) = if zl + zr > 0.0 {
                     (

@@ -31,8 +31,10 @@ pub struct Points {
     /// Outward normal of the point's body where another body is near (else zero),
     /// see [`super::continuum::contact_normals`].
     pub contact_normal: [Vec<f64>; 2],
-    /// Least-squares gradients: ∂p/∂x, ∂p/∂y, ∂vx/∂x, ∂vx/∂y, ∂vy/∂x, ∂vy/∂y.
-    pub grad: [Vec<f64>; 6],
+    /// Least-squares gradients: ∂p/∂x, ∂p/∂y, ∂vx/∂x, ∂vx/∂y, ∂vy/∂x, ∂vy/∂y, then
+    /// those of the deviator (zero in a gas): ∂S_xx/∂x, ∂S_xx/∂y, ∂S_yy/∂x, ∂S_yy/∂y,
+    /// ∂S_xy/∂x, ∂S_xy/∂y.
+    pub grad: [Vec<f64>; 12],
 }
 
 impl Points {
@@ -122,20 +124,15 @@ impl Points {
     /// Copies the real particles' gradients to their images, mirrored.
     pub fn gradients_to_images(&mut self) {
         let n = self.n_real;
-        // Component signs: ∂p/∂x_b → s_b; ∂v_a/∂x_b → s_a s_b.
+        // Component signs: ∂p/∂x_b → s_b; ∂v_a/∂x_b → s_a s_b; ∂S_ab/∂x_c → s_a s_b s_c
+        // (s_a² = 1).
         let sign = |im: &Image, g: usize| -> f64 {
-            match g {
-                0 => im.s[0],
-                1 => im.s[1],
-                2 => im.s[0] * im.s[0],
-                3 => im.s[0] * im.s[1],
-                4 => im.s[1] * im.s[0],
-                _ => im.s[1] * im.s[1],
-            }
+            let [sx, sy] = im.s;
+            [sx, sy, 1.0, sx * sy, sx * sy, 1.0, sx, sy, sx, sy, sy, sx][g]
         };
         for (k, im) in self.images.iter().enumerate() {
             let s = im.source as usize;
-            for g in 0..6 {
+            for g in 0..12 {
                 self.grad[g][n + k] = sign(im, g) * self.grad[g][s];
             }
         }
