@@ -5,7 +5,7 @@ use hefp_core::Simulation;
 use hefp_output::{Field, FieldData, Frame};
 
 /// Every field a run can write: (name, unit, description).
-pub const FIELDS: [(&str, &str, &str); 18] = [
+pub const FIELDS: [(&str, &str, &str); 20] = [
     ("rho", "kg/m^3", "density"),
     ("p", "Pa", "pressure"),
     ("e", "J/kg", "specific internal energy"),
@@ -24,6 +24,8 @@ pub const FIELDS: [(&str, &str, &str); 18] = [
     ("syy", "Pa", "stress deviator S_yy (S_zz in RZ)"),
     ("sxy", "Pa", "stress deviator S_xy (S_rz in RZ)"),
     ("sqq", "Pa", "stress deviator S_θθ: hoop in RZ, out of plane in planar"),
+    ("burn_fraction", "-", "burnt fraction F of an explosive (0 unreacted, 1 products; 1 for inert matter)"),
+    ("light_time", "s", "when the detonation front reaches the particle (-1: never, or inert)"),
 ];
 
 /// Derived per-particle arrays that are not stored in the particle state.
@@ -34,6 +36,8 @@ pub struct Derived {
     body: Vec<f64>,
     id: Vec<f64>,
     von_mises: Vec<f64>,
+    burn: Vec<f64>,
+    light: Vec<f64>,
 }
 
 impl Derived {
@@ -49,6 +53,19 @@ impl Derived {
                 .map(|i| {
                     (1.5f64).sqrt()
                         * hefp_core::strength::plasticity::magnitude([p.sxx[i], p.syy[i], p.sxy[i], p.sqq[i]])
+                })
+                .collect(),
+            burn: (0..p.len())
+                .map(|i| if sim.materials[p.material[i] as usize].detonation.is_some() { p.burn[i] } else { 1.0 })
+                .collect(),
+            light: (0..p.len())
+                .map(|i| {
+                    let lit = sim.materials[p.material[i] as usize].detonation.is_some() && p.light[i].is_finite();
+                    if lit {
+                        p.light[i]
+                    } else {
+                        -1.0
+                    }
                 })
                 .collect(),
         }
@@ -82,6 +99,8 @@ pub fn frame<'a>(sim: &'a Simulation, d: &'a Derived, names: &[String]) -> Frame
             "syy" => FieldData::Scalar(&p.syy),
             "sxy" => FieldData::Scalar(&p.sxy),
             "sqq" => FieldData::Scalar(&p.sqq),
+            "burn_fraction" => FieldData::Scalar(&d.burn),
+            "light_time" => FieldData::Scalar(&d.light),
             _ => FieldData::Scalar(&d.id),
         };
         fields.push(Field { name, unit, data });

@@ -25,7 +25,11 @@ pub fn list() -> String {
         vec![["name".to_string(), "EOS".to_string(), "density (kg/m^3)".to_string(), "description".to_string()]];
     let densities = decimal_aligned(presets.iter().map(|p| num(p.reference_density)).collect());
     for (p, density) in presets.iter().zip(densities) {
-        rows.push([p.name.to_string(), eos_kind(&p.eos).to_string(), density, p.description.to_string()]);
+        let description = match p.flaw {
+            Some(_) => format!("{} (flagged: fails its CJ check, not usable as a preset)", p.description),
+            None => p.description.to_string(),
+        };
+        rows.push([p.name.to_string(), eos_kind(&p.eos).to_string(), density, description]);
     }
     let mut out = table(&rows);
     out.push_str(
@@ -42,7 +46,24 @@ pub fn describe(name: &str) -> Result<String> {
     let mut out = String::new();
     let _ = writeln!(out, "{}: {}", p.name, p.description);
     let _ = writeln!(out, "equation of state: {}", eos_kind(&p.eos));
-    let _ = writeln!(out, "in a scenario: preset = \"{}\"  (the same as eos = {})", p.name, eos_toml(p));
+    match &p.flaw {
+        Some(flaw) => {
+            let _ = writeln!(out, "FLAGGED, not usable as a preset: {flaw}");
+        }
+        None => {
+            let _ = writeln!(out, "in a scenario: preset = \"{}\"  (the same as eos = {})", p.name, eos_toml(p));
+        }
+    }
+    if let Some(d) = p.detonation {
+        let _ = writeln!(
+            out,
+            "detonation (programmed burn): velocity {} m/s, CJ pressure {} Pa, energy {} J/m^3, ramp {} spacings; it needs a [[detonator]]",
+            num(d.velocity),
+            num(d.pressure),
+            num(d.energy_per_volume),
+            num(d.ramp)
+        );
+    }
     out.push('\n');
     let mut rows = vec![["parameter", "value", "unit", "source"].map(str::to_string)];
     let values = decimal_aligned(p.parameters.iter().map(|q| num(q.value)).collect());

@@ -976,3 +976,196 @@ pub fn taylor(text: &str, base: &str, radius: f64, across: usize) -> Result<Tayl
         steps: sim.step,
     })
 }
+
+#[derive(Clone, Debug)]
+pub struct DetonationResult {
+    pub per_length: usize,
+    /// Front speed (m/s) between 2 and 4 µs, and D_CJ.
+    pub speed: f64,
+    pub speed_exact: f64,
+    /// Largest pressure (Pa) at 4 µs, and P_CJ.
+    pub peak: f64,
+    pub peak_exact: f64,
+    /// γ-law products: L1 error of the pressure behind the front at 4 µs against the
+    /// Taylor wave, relative to the exact profile's L1 norm (NaN for JWL products).
+    pub taylor_wave_l1: f64,
+    /// Pressure profile at 4 µs: (x, p) of every particle, sorted by x.
+    pub profile: Vec<(f64, f64)>,
+}
+
+/// γ of the γ-law products of the Taylor-wave check (that of experiments.md's 0.296).
+pub const GAMMA_LAW: f64 = 3.0;
+
+/// Planar detonation from a plane detonator on the rigid wall x = 0 of a 50 mm slab (4
+/// rows periodic in y) at `per_length` particles per 50 mm. Products: TNT's JWL
+/// (`gamma_law` false), or a γ = 3 gas with TNT's density and speed (ρ0 = 1630 kg/m³,
+/// D = 6930 m/s, q = D²/(2(γ² − 1)), P_CJ = ρ0 D²/(γ + 1)), whose Taylor wave is exact
+/// (spec §2, shared/data/experiments.md): for D t/2 ≤ x ≤ D t,
+/// `c = ((γ − 1) x/t + D)/(γ + 1)`, `p = P_CJ (c/c_CJ)^(2γ/(γ−1))`, `c_CJ = γ D/(γ + 1)`,
+/// and behind it the gas at rest at `P_CJ ((γ + 1)/(2γ))^(2γ/(γ−1))`. The front is where
+/// the pressure, from ahead, first rises above P_CJ/2.
+pub fn detonation(per_length: usize, gamma_law: bool) -> Result<DetonationResult> {
+    let s = 0.05 / per_length as f64;
+    let (rho0, d) = (1630.0f64, 6930.0f64);
+    let g = GAMMA_LAW;
+    let material = if gamma_law {
+        let q = d * d / (2.0 * (g * g - 1.0));
+        format!(
+            "[[material]]\nname = \"explosive\"\neos = {{ type = \"ideal_gas\", gamma = {g} }}\ndetonation = {{ velocity = {d}, pressure = {p}, energy_per_volume = {e} }}\n",
+            p = rho0 * d * d / (g + 1.0),
+            e = rho0 * q
+        )
+    } else {
+        "[[material]]\nname = \"explosive\"\npreset = \"tnt\"\n".to_string()
+    };
+    let p_cj = if gamma_law { rho0 * d * d / (g + 1.0) } else { 21.0e9 };
+    let end = 4e-6;
+    let text = slab_text("Planar detonation from a wall.", "detonation", end, [0.0, 0.05], ["wall", "free"], s)
+        + &material
+        + &format!(
+            r#"[[body]]
+name = "charge"
+material = "explosive"
+shape = {{ type = "rectangle", min = [0.0, 0.0], max = [0.05, {ly}] }}
+lattice = {{ type = "square", spacing = {s} }}
+state = {{ density = {rho0} }}
+[[detonator]]
+type = "plane"
+at = [0.0, 0.0]
+normal = [1.0, 0.0]
+"#,
+            ly = 4.0 * s
+        );
+    let scenario = Scenario::parse(&text, "detonation.toml").map_err(|e| anyhow!("{e}"))?;
+    let mut sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
+    let mut fronts = Vec::new();
+    let mut profile = Vec::new();
+    for stop in [0.5 * end, end] {
+        while sim.time < stop {
+            sim.step(stop).map_err(|e| anyhow!("detonation: {e}"))?;
+        }
+        let p = &sim.particles;
+        profile = (0..p.len()).map(|i| (p.x[i], p.p[i])).collect();
+        profile.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let ahead = profile.iter().rposition(|q| q.1 > 0.5 * p_cj).unwrap_or(0);
+        let (a, b) = (profile[ahead], profile[(ahead + 1).min(profile.len() - 1)]);
+        fronts.push(if b.1 != a.1 { a.0 + (0.5 * p_cj - a.1) / (b.1 - a.1) * (b.0 - a.0) } else { a.0 });
+    }
+    let peak = profile.iter().fold(0.0f64, |m, q| m.max(q.1));
+    let taylor_wave_l1 = if gamma_law {
+        let t = sim.time;
+        let c_cj = g * d / (g + 1.0);
+        let k = 2.0 * g / (g - 1.0);
+        let exact = |x: f64| {
+            if x > d * t {
+                0.0
+            } else if x < 0.5 * d * t {
+                p_cj * ((g + 1.0) / (2.0 * g)).powf(k)
+            } else {
+                p_cj * (((g - 1.0) * x / t + d) / (g + 1.0) / c_cj).powf(k)
+            }
+        };
+        let (mut err, mut norm) = (0.0, 0.0);
+        for &(x, p) in profile.iter().filter(|q| q.0 < d * t) {
+            err += (p - exact(x)).abs();
+            norm += exact(x);
+        }
+        err / norm
+    } else {
+        f64::NAN
+    };
+    Ok(DetonationResult {
+        per_length,
+        speed: (fronts[1] - fronts[0]) / (0.5 * end),
+        speed_exact: d,
+        peak,
+        peak_exact: p_cj,
+        taylor_wave_l1,
+        profile,
+    })
+}
+
+#[derive(Clone, Debug)]
+pub struct LightingResult {
+    pub across: usize,
+    /// Explosive particles, and those in the obstacle's shadow (whose shortest path
+    /// bends around it).
+    pub particles: usize,
+    pub shadowed: usize,
+    /// Largest and RMS error of the lighting times against the exact shortest paths,
+    /// relative to the exact time, over the particles at least two spacings from the
+    /// detonator.
+    pub max_error: f64,
+    pub rms_error: f64,
+}
+
+/// Lighting times around an inert obstacle (spec §2, programmed burn): a TNT block
+/// 60 mm × 60 mm with a copper disk (planar: a cylinder) or, in RZ, a sphere of radius
+/// 10 mm at its centre, lit at a point 25 mm below the obstacle's centre (on the axis in
+/// RZ), `across` particles across the obstacle's radius. The exact time to a point p is
+/// `|p − d|/D` where the segment misses the obstacle, else the two tangents and the arc
+/// between: `(√(a² − R²) + √(b² − R²) + R (θ − acos(R/a) − acos(R/b)))/D`, with a, b
+/// the distances of d and p from the centre and θ the angle between them; around a
+/// sphere from a point on the axis the shortest path lies in the meridian plane.
+pub fn lighting(sphere: bool, across: usize) -> Result<LightingResult> {
+    let (r, s) = (0.01f64, 0.01 / across as f64);
+    let (geometry, x0, xmin) = if sphere { ("axisymmetric", 0.0, "xmin = \"axis\"\n") } else { ("planar", -0.03, "") };
+    let text = format!(
+        r#"# Lighting times around an inert obstacle.
+[run]
+name = "lighting"
+geometry = "{geometry}"
+end_time = 1e-6
+[domain]
+min = [{x0}, 0.0]
+max = [0.03, 0.06]
+{xmin}[[material]]
+preset = "tnt"
+[[material]]
+preset = "copper"
+[[body]]
+name = "charge"
+material = "tnt"
+shape = {{ type = "rectangle", min = [{x0}, 0.0], max = [0.03, 0.06] }}
+lattice = {{ type = "square", spacing = {s} }}
+state = {{ density = 1630.0 }}
+[[body]]
+name = "obstacle"
+material = "copper"
+shape = {{ type = "disk", center = [0.0, 0.03], radius = {r} }}
+lattice = {{ type = "square", spacing = {s} }}
+state = {{ density = 8930.0, pressure = 0.0 }}
+overlap = "replace"
+[[detonator]]
+type = "point"
+at = [0.0, 0.005]
+"#
+    );
+    let scenario = Scenario::parse(&text, "lighting.toml").map_err(|e| anyhow!("{e}"))?;
+    let sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
+    let (d, c, speed) = ([0.0f64, 0.005f64], [0.0f64, 0.03f64], 6930.0);
+    let exact = |p: [f64; 2]| -> (f64, bool) {
+        let (a, b) = ((d[0] - c[0]).hypot(d[1] - c[1]), (p[0] - c[0]).hypot(p[1] - c[1]));
+        let cos = ((d[0] - c[0]) * (p[0] - c[0]) + (d[1] - c[1]) * (p[1] - c[1])) / (a * b);
+        let arc = cos.clamp(-1.0, 1.0).acos() - (r / a).acos() - (r / b).acos();
+        if arc <= 0.0 {
+            ((p[0] - d[0]).hypot(p[1] - d[1]), false)
+        } else {
+            ((a * a - r * r).sqrt() + (b * b - r * r).sqrt() + r * arc, true)
+        }
+    };
+    let p = &sim.particles;
+    let (mut n, mut shadowed, mut worst, mut sum2) = (0, 0, 0.0f64, 0.0);
+    for i in (0..p.len()).filter(|&i| p.material[i] == 0) {
+        let (l, bent) = exact([p.x[i], p.y[i]]);
+        if l < 2.0 * s {
+            continue;
+        }
+        let e = p.light[i] * speed / l - 1.0;
+        n += 1;
+        shadowed += usize::from(bent);
+        worst = worst.max(e.abs());
+        sum2 += e * e;
+    }
+    Ok(LightingResult { across, particles: n, shadowed, max_error: worst, rms_error: (sum2 / n as f64).sqrt() })
+}

@@ -277,6 +277,10 @@ pub fn run(out: &Path, quick: bool) -> Result<()> {
     atomic::write(&out.join("report.md"), md.as_bytes())?;
     taylor(&mut md, out, scale)?;
     atomic::write(&out.join("report.md"), md.as_bytes())?;
+    detonation(&mut md, out)?;
+    atomic::write(&out.join("report.md"), md.as_bytes())?;
+    lighting(&mut md)?;
+    atomic::write(&out.join("report.md"), md.as_bytes())?;
     print!("{md}");
     eprintln!("report written to {}", out.join("report.md").display());
     Ok(())
@@ -321,6 +325,90 @@ fn spall(md: &mut String, out: &Path, scale: usize) -> Result<()> {
         }
     }
     writeln!(md, "\n![copper free-surface velocity](spall_copper_free_surface.png)\n\nTargets at the finest run of each material: σ_sp within the measured range and the spall plane within one spacing of theory: {}\n", pass(ok))?;
+    Ok(())
+}
+
+/// Planar detonations, JWL and γ-law products, at the same resolutions in quick and
+/// full runs (the peak pressure's target is at the finest).
+fn detonation(md: &mut String, out: &Path) -> Result<()> {
+    writeln!(md, "## Planar detonation from a plane detonator on a wall (50 mm slab, t = 2 → 4 µs)\n\nFront where the pressure first rises above P_CJ/2 from ahead; speed between 2 and 4 µs. TNT: its JWL products (D 6930 m/s, P_CJ 21.0 GPa). γ-law: γ = 3 products with TNT's density and speed (P_CJ 19.57 GPa), against the exact Taylor wave (L1 of p over 0 ≤ x ≤ D t, relative).\n\n| products | particles per 50 mm | front speed, m/s | D_CJ | error | peak p, GPa | P_CJ | error | Taylor wave L1 |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|")?;
+    let mut ok = true;
+    for gamma_law in [false, true] {
+        for n in [200, 400, 800] {
+            let r = verification::detonation(n, gamma_law)?;
+            let (es, ep) = (r.speed / r.speed_exact - 1.0, r.peak / r.peak_exact - 1.0);
+            ok &= es.abs() <= 0.01;
+            if n == 800 {
+                ok &= ep.abs() <= 0.05 && (!gamma_law || r.taylor_wave_l1 <= 0.03);
+            }
+            let l1 = if gamma_law { format!("{:.2} %", 100.0 * r.taylor_wave_l1) } else { "–".into() };
+            writeln!(
+                md,
+                "| {} | {n} | {:.0} | {:.0} | {:+.2} % | {:.2} | {:.2} | {:+.2} % | {l1} |",
+                if gamma_law { "γ = 3" } else { "TNT (JWL)" },
+                r.speed,
+                r.speed_exact,
+                100.0 * es,
+                1e-9 * r.peak,
+                1e-9 * r.peak_exact,
+                100.0 * ep
+            )?;
+            if gamma_law && n == 800 {
+                let (g, d, t) = (verification::GAMMA_LAW, r.speed_exact, 4e-6);
+                let (ex, ey): (Vec<f64>, Vec<f64>) = (0..=400)
+                    .map(|k| {
+                        let x = 0.05 * k as f64 / 400.0;
+                        let c = ((g - 1.0) * x.max(0.5 * d * t) / t + d) / (g + 1.0);
+                        let p = if x > d * t {
+                            0.0
+                        } else {
+                            r.peak_exact * (c / (g * d / (g + 1.0))).powf(2.0 * g / (g - 1.0))
+                        };
+                        (1e3 * x, 1e-9 * p)
+                    })
+                    .unzip();
+                let (sx, sy): (Vec<f64>, Vec<f64>) = r.profile.iter().map(|&(x, p)| (1e3 * x, 1e-9 * p)).unzip();
+                lineplot::render_lines(
+                    &out.join("detonation_taylor_wave.png"),
+                    "Planar detonation, γ = 3 products, t = 4 µs, 800 per 50 mm",
+                    "x [mm]",
+                    "p [GPa]",
+                    &[
+                        lineplot::Series { label: "exact", x: &ex, y: &ey, style: lineplot::SeriesStyle::Line },
+                        lineplot::Series { label: "hefp", x: &sx, y: &sy, style: lineplot::SeriesStyle::Points },
+                    ],
+                    false,
+                )
+                .map_err(|e| anyhow!("{e}"))?;
+            }
+        }
+    }
+    writeln!(md, "\n![Taylor wave](detonation_taylor_wave.png)\n\nTargets: front speed within 1 % of D_CJ; at 800 per 50 mm the peak within 5 % of P_CJ and the γ-law Taylor wave within 3 % (L1): {}\n", pass(ok))?;
+    Ok(())
+}
+
+/// Lighting times around an inert cylinder and sphere.
+fn lighting(md: &mut String) -> Result<()> {
+    writeln!(md, "## Lighting times around an inert obstacle (TNT block 60 × 60 mm, copper cylinder or sphere of radius 10 mm, point detonator 25 mm below its centre)\n\nErrors relative to the exact shortest-path time (tangents and arc), over the explosive particles at least two spacings from the detonator.\n\n| obstacle | particles across its radius | particles | in its shadow | largest error | RMS error |\n|---|---:|---:|---:|---:|---:|")?;
+    let mut ok = true;
+    for sphere in [false, true] {
+        for n in [20, 40, 80] {
+            let r = verification::lighting(sphere, n)?;
+            if n == 80 {
+                ok &= r.max_error <= 0.01;
+            }
+            writeln!(
+                md,
+                "| {} | {n} | {} | {} | {:.2} % | {:.2} % |",
+                if sphere { "sphere (RZ)" } else { "cylinder (planar)" },
+                r.particles,
+                r.shadowed,
+                100.0 * r.max_error,
+                100.0 * r.rms_error
+            )?;
+        }
+    }
+    writeln!(md, "\nTarget: every lighting time within 1 % of the exact one at 80 across: {}\n", pass(ok))?;
     Ok(())
 }
 

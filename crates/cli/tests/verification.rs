@@ -197,3 +197,36 @@ fn taylor_anvil_final_length_within_three_percent() {
     assert!((r.final_length / 0.0162 - 1.0).abs() < 0.03, "final length {} mm", 1e3 * r.final_length);
     assert!(r.residual_speed < 5.0, "still moving at {} m/s", r.residual_speed);
 }
+
+/// Planar detonation (detonation issue §4): TNT's JWL products from a plane detonator
+/// on a wall, 200 particles per 50 mm: the front runs at D_CJ within 1 % (−0.16 %
+/// measured); the peak pressure converges towards P_CJ (−8.2 % here, −5.4 % at 400,
+/// −3.5 % at 800, the verify run's finest, whose target is 5 %).
+#[test]
+fn a_planar_detonation_runs_at_the_cj_speed() {
+    let r = verification::detonation(200, false).expect("runs");
+    assert!((r.speed / r.speed_exact - 1.0).abs() < 0.01, "front at {} m/s", r.speed);
+    assert!(r.peak < 1.02 * r.peak_exact && r.peak > 0.85 * r.peak_exact, "peak {} GPa", 1e-9 * r.peak);
+}
+
+/// γ-law products (γ = 3) behind a planar detonation: the Taylor wave within 3 % (L1)
+/// of the exact profile at 400 per 50 mm (2.8 % measured), and the front at D.
+#[test]
+fn the_taylor_wave_behind_a_gamma_law_detonation_is_exact_within_three_percent() {
+    let r = verification::detonation(400, true).expect("runs");
+    assert!(r.taylor_wave_l1 < 0.03, "L1 {:.4}", r.taylor_wave_l1);
+    assert!((r.speed / r.speed_exact - 1.0).abs() < 0.01, "front at {} m/s", r.speed);
+}
+
+/// Lighting times around an inert cylinder (planar) and sphere (RZ) at 80 particles
+/// across the obstacle's radius: within 1 % of the exact shortest-path times at every
+/// particle (0.57 % and 0.55 % measured; the error is first order, 1.9 % at 20 across,
+/// at the particles hugging the obstacle's shadow side).
+#[test]
+fn lighting_times_wrap_around_an_inert_cylinder_and_sphere() {
+    for sphere in [false, true] {
+        let r = verification::lighting(sphere, 80).expect("builds");
+        assert!(r.shadowed > r.particles / 5, "only {} of {} particles in the shadow", r.shadowed, r.particles);
+        assert!(r.max_error < 0.01, "sphere {sphere}: worst {:.4}, rms {:.4}", r.max_error, r.rms_error);
+    }
+}

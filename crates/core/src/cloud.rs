@@ -69,6 +69,8 @@ pub fn merged(a: ParticleInit, b: ParticleInit) -> ParticleInit {
         stress: std::array::from_fn(|k| (a.mass * a.stress[k] + b.mass * b.stress[k]) / m),
         eps_p: (a.mass * a.eps_p + b.mass * b.eps_p) / m,
         crack: (a.mass * a.crack + b.mass * b.crack) / m,
+        burn: (a.mass * a.burn + b.mass * b.burn) / m,
+        light: a.light.min(b.light),
     }
 }
 

@@ -1,8 +1,8 @@
 //! A material: a name and its constitutive models: an EOS, a strength model with the
 //! viscosity of its plastic flow, and the specific heat that gives the temperature
 //! `T = 300 K + E/c_v` (E measured from the reference state at 300 K, cold energy
-//! neglected: spec §3's first approximation), and a crack model ([`crate::damage`]).
-//! Burn models attach here.
+//! neglected: spec §3's first approximation), a crack model ([`crate::damage`]), and
+//! for an explosive its detonation ([`crate::burn`]), whose products the EOS describes.
 //!
 //! [`presets`] is the material library: named materials with every parameter, its unit
 //! and where the value comes from (`hefp materials` prints them, and a scenario's
@@ -12,6 +12,7 @@ pub mod presets;
 
 pub use presets::{eos_kind, preset, presets, Parameter, Preset};
 
+use crate::burn::Detonation;
 use crate::damage::Cracks;
 use crate::eos::Eos;
 use crate::strength::{Strength, Viscosity};
@@ -32,6 +33,9 @@ pub struct Material {
     /// Void growth in tension (spec §3 (21)–(27)); none: the solid holds any tension.
     #[serde(default)]
     pub cracks: Option<Cracks>,
+    /// An explosive's detonation (programmed burn); none: inert.
+    #[serde(default)]
+    pub detonation: Option<Detonation>,
 }
 
 /// Temperature of the reference state (K).
@@ -47,6 +51,7 @@ impl Material {
             viscosity: None,
             specific_heat: None,
             cracks: None,
+            detonation: None,
         }
     }
 
@@ -61,6 +66,14 @@ impl Material {
     /// density follows its volume rate, not its cell).
     pub fn is_gas(&self) -> bool {
         self.eos.reference_density().is_none()
+    }
+
+    /// Initial density of an explosive (kg/m³), the ρ0 of its JWL products.
+    pub fn initial_density(&self) -> Option<f64> {
+        match self.eos {
+            Eos::Jwl { rho0, .. } => Some(rho0),
+            _ => None,
+        }
     }
 
     /// Density of the solid between the cracks and the degradation factor F of its
@@ -80,6 +93,19 @@ impl Material {
             c.validate()?;
             if self.is_gas() {
                 return Err("cracks need a solid's equation of state (one with a reference density)".into());
+            }
+        }
+        if let Some(d) = &self.detonation {
+            d.validate()?;
+            if !self.is_gas() || !self.strength.is_none() {
+                return Err(
+                    "an explosive's EOS is that of its products: a gas's (jwl or ideal_gas), without strength".into()
+                );
+            }
+            if d.cj_volume && self.initial_density().is_none() {
+                return Err(
+                    "the CJ-volume criterion needs the explosive's initial density, the rho0 of a jwl EOS".into()
+                );
             }
         }
         if let Some(v) = self.viscosity {

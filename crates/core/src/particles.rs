@@ -8,7 +8,8 @@
 //! square root of the particle's in-plane area) and its initial spacing `h0`; solids
 //! also the stress deviator `S_xx, S_yy, S_xy, S_θθ` (Pa; θθ the hoop component in RZ,
 //! the out-of-plane one in planar strain), the equivalent plastic strain ε^p, the specific crack volume V_C (m³/kg), the shear
-//! modulus μ (Pa) and the temperature T (K).
+//! modulus μ (Pa) and the temperature T (K); explosives their burn fraction F and
+//! lighting time (s, +∞ where no detonator reaches), [`crate::burn`].
 //!
 //! Fields are added in one place: the list in [`Particles::scalar_fields_mut`] drives
 //! copying, removal and reordering, so a new field (stress, crack volume, B_φ, T_e, …)
@@ -42,6 +43,10 @@ pub struct Particles {
     /// Shear modulus (Pa) and temperature (K), set with the EOS.
     pub shear: Vec<f64>,
     pub temperature: Vec<f64>,
+    /// Burn fraction F of an explosive (0 unreacted, 1 products) and its lighting time
+    /// (s), [`crate::burn`].
+    pub burn: Vec<f64>,
+    pub light: Vec<f64>,
     /// Next id to hand out on insertion.
     pub next_id: u64,
 }
@@ -63,6 +68,8 @@ pub struct ParticleInit {
     pub stress: [f64; 4],
     pub eps_p: f64,
     pub crack: f64,
+    pub burn: f64,
+    pub light: f64,
 }
 
 impl Particles {
@@ -99,6 +106,8 @@ impl Particles {
         self.crack.push(q.crack);
         self.shear.push(0.0);
         self.temperature.push(0.0);
+        self.burn.push(q.burn);
+        self.light.push(q.light);
     }
 
     pub fn get(&self, i: usize) -> ParticleInit {
@@ -116,6 +125,8 @@ impl Particles {
             stress: [self.sxx[i], self.syy[i], self.sxy[i], self.sqq[i]],
             eps_p: self.eps_p[i],
             crack: self.crack[i],
+            burn: self.burn[i],
+            light: self.light[i],
         }
     }
 
@@ -134,10 +145,12 @@ impl Particles {
         [self.sxx[i], self.syy[i], self.sxy[i], self.sqq[i]] = q.stress;
         self.eps_p[i] = q.eps_p;
         self.crack[i] = q.crack;
+        self.burn[i] = q.burn;
+        self.light[i] = q.light;
     }
 
     /// Every f64 field, so that bulk operations treat them all alike.
-    fn scalar_fields_mut(&mut self) -> [&mut Vec<f64>; 19] {
+    fn scalar_fields_mut(&mut self) -> [&mut Vec<f64>; 21] {
         [
             &mut self.mass,
             &mut self.x,
@@ -158,6 +171,8 @@ impl Particles {
             &mut self.crack,
             &mut self.shear,
             &mut self.temperature,
+            &mut self.burn,
+            &mut self.light,
         ]
     }
 

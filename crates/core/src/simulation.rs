@@ -4,7 +4,7 @@
 //! step:
 //!   1. boundary images of the mirror and periodic sides        (boundary)
 //!   2. neighbours: cell list, sector rule, stencil widening     (neighbours)
-//!   3. Delaunay neighbours, cells, ρ = m/V and spacing, EOS     (cells, eos)
+//!   3. Delaunay neighbours, cells, ρ = m/V and spacing, burn, EOS (cells, burn, eos)
 //!   4. least-squares coefficients ψ and gradients                (stencil)
 //!   5. rates at tⁿ: face interface states → dw/dt, dE/dt         (physics::continuum)
 //!   6. time step from every limit                                (timestep)
@@ -299,11 +299,14 @@ impl Simulation {
         let mats = &self.materials;
         (&mut p.p, &mut p.c, &mut p.shear, &mut p.temperature, &p.rho, &p.e, &p.eps_p, &p.crack, &p.material)
             .into_par_iter()
-            .for_each(|(p, c, shear, temperature, &rho, &e, &eps_p, &crack, &m)| {
+            .zip(&p.burn)
+            .for_each(|((p, c, shear, temperature, &rho, &e, &eps_p, &crack, &m), &burn)| {
                 let mat = &mats[m as usize];
+                let burnt = if mat.detonation.is_some() { burn } else { 1.0 };
                 // The EOS and the strength read the solid between the cracks.
                 let (rho_s, f) = mat.cracked(rho, crack);
-                *p = mat.eos.pressure(rho_s, e);
+                // An explosive's products push in proportion to the burnt fraction.
+                *p = burnt * mat.eos.pressure(rho_s, e);
                 *temperature = mat.temperature(e);
                 let cb = mat.eos.sound_speed(rho_s, e);
                 *shear = if mat.strength.is_none() {
@@ -375,9 +378,11 @@ impl Simulation {
         w.cells.build(&mut w.list, pts, &p.h, self.geometry.is_axisymmetric());
     }
 
-    /// Stages 3–5: cells, EOS, stencils, gradients and rates of the current state.
-    fn evaluate(&mut self, second: bool) {
+    /// Stages 3–5: cells, burn at time `t`, EOS, stencils, gradients and rates of the
+    /// current state.
+    fn evaluate(&mut self, second: bool, t: f64) {
         self.update_cells();
+        burn(&mut self.particles, &self.materials, t);
         self.update_eos();
         let w = &mut self.work;
         let p = &self.particles;
@@ -407,7 +412,7 @@ impl Simulation {
     /// Advances by one step, landing exactly on `t_stop` if it comes first.
     pub fn step(&mut self, t_stop: f64) -> Result<StepReport, SimError> {
         self.build_neighbours();
-        self.evaluate(false);
+        self.evaluate(false, self.time);
         let ctl = Controls {
             cfl: self.numerics.cfl,
             max_volume_change: self.numerics.max_volume_change,
@@ -434,7 +439,7 @@ impl Simulation {
         advance(&mut self.particles, &self.work.saved, &self.work.saved, &[&self.work.rates0], &self.work.gas, dt);
         relax_stress(&mut self.particles, &self.work.saved, &self.materials, dt);
         grow_cracks(&mut self.particles, &self.work.saved, &self.materials, dt);
-        self.evaluate(true);
+        self.evaluate(true, self.time + dt);
         // Corrector: Heun's mean of the two rates, from the saved start.
         let predicted = std::mem::take(&mut self.particles);
         self.particles = self.work.saved.clone();
@@ -455,6 +460,7 @@ impl Simulation {
         // with this step's transforms (a particle wrapped across a periodic side would
         // pull its image a whole period away).
         self.update_cells();
+        burn(&mut self.particles, &self.materials, self.time + dt);
         self.update_eos();
         let p = &mut self.particles;
         self.domain.enforce(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
@@ -657,6 +663,16 @@ fn relax_stress(out: &mut Particles, start: &Particles, materials: &[Material], 
             *eps_p = start.eps_p[i] + d_eps;
         },
     );
+}
+
+/// Burn fraction of every explosive particle at time `t` ([`crate::burn`]).
+fn burn(p: &mut Particles, materials: &[Material], t: f64) {
+    (&mut p.burn, &p.light, &p.h0, &p.rho, &p.material).into_par_iter().for_each(|(f, &light, &h0, &rho, &m)| {
+        let mat = &materials[m as usize];
+        if let Some(d) = &mat.detonation {
+            *f = d.fraction(*f, t, light, h0, rho, mat.initial_density());
+        }
+    });
 }
 
 /// Crack growth and closure over the step ([`damage::Cracks::advance`], implicit), from

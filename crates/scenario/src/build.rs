@@ -133,7 +133,13 @@ pub(crate) fn particles(s: &Scenario) -> Result<Particles, ScenarioError> {
 /// The simulation, with the deposits added to the particles it holds: after
 /// `Simulation::new`, so that the energy is shared by the masses the run will use.
 pub(crate) fn build(s: &Scenario) -> Result<Simulation, ScenarioError> {
-    let particles = particles(s)?;
+    let mut particles = particles(s)?;
+    // Lighting times along the shortest paths inside the explosives (spec §2).
+    let speed: Vec<Option<f64>> =
+        particles.material.iter().map(|&m| s.materials[usize::from(m)].detonation.map(|d| d.velocity)).collect();
+    if speed.iter().any(Option::is_some) {
+        particles.light = hefp_core::burn::light_times(&particles.x, &particles.y, &particles.h, &speed, &s.detonators);
+    }
     let domain = s.domain.clone().unwrap_or_else(Domain::unbounded);
     let mut sim = Simulation::new(s.run.geometry, domain, s.materials.clone(), s.numerics.clone(), particles);
     for (k, d) in s.deposits.iter().enumerate() {

@@ -26,6 +26,7 @@ pub use error::{did_you_mean, Location, ScenarioError};
 pub use shapes::Shape;
 
 use hefp_core::boundary::Domain;
+pub use hefp_core::burn::Detonator;
 use hefp_core::{Geometry, Material, Numerics, Particles, Simulation};
 use serde::Deserialize;
 use std::path::Path;
@@ -35,7 +36,7 @@ use std::path::Path;
 pub const MAX_PARTICLES: usize = 20_000_000;
 
 /// Output fields that may be listed in `output.fields`, in their default order.
-pub const FIELDS: [&str; 18] = [
+pub const FIELDS: [&str; 20] = [
     "rho",
     "p",
     "e",
@@ -54,6 +55,8 @@ pub const FIELDS: [&str; 18] = [
     "syy",
     "sxy",
     "sqq",
+    "burn_fraction",
+    "light_time",
 ];
 
 /// Colour maps that pictures may use.
@@ -75,6 +78,8 @@ pub struct Scenario {
     pub materials: Vec<Material>,
     pub bodies: Vec<Body>,
     pub deposits: Vec<Deposit>,
+    /// Where and when the explosives are lit (programmed burn).
+    pub detonators: Vec<Detonator>,
     pub output: Output,
 }
 

@@ -56,6 +56,8 @@ pub struct File {
     #[serde(default)]
     pub deposit: Vec<Deposit>,
     #[serde(default)]
+    pub detonator: Vec<Detonator>,
+    #[serde(default)]
     pub output: Output,
 }
 
@@ -103,6 +105,8 @@ pub struct Material {
     pub specific_heat: Option<f64>,
     /// Void growth (spec §3 (21)–(27)).
     pub cracks: Option<hefp_core::damage::Cracks>,
+    /// An explosive's detonation (programmed burn, spec §2).
+    pub detonation: Option<hefp_core::burn::Detonation>,
 }
 
 #[derive(Deserialize)]
@@ -214,6 +218,47 @@ pub struct Deposit {
     pub center: Pair,
     pub radius: f64,
     pub energy: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DetonatorKind {
+    Point,
+    Line,
+    Plane,
+}
+
+impl DetonatorKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            DetonatorKind::Point => "point",
+            DetonatorKind::Line => "line",
+            DetonatorKind::Plane => "plane",
+        }
+    }
+
+    /// The keys each kind needs besides `type` and `time`.
+    pub fn keys(self) -> &'static [&'static str] {
+        match self {
+            DetonatorKind::Point => &["at"],
+            DetonatorKind::Line => &["from", "to"],
+            DetonatorKind::Plane => &["at", "normal"],
+        }
+    }
+}
+
+/// Every key of every kind of detonator; which belong to which is checked by hand.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Detonator {
+    #[serde(rename = "type")]
+    pub kind: DetonatorKind,
+    pub at: Option<Pair>,
+    pub from: Option<Pair>,
+    pub to: Option<Pair>,
+    pub normal: Option<Pair>,
+    #[serde(default)]
+    pub time: f64,
 }
 
 #[derive(Default, Deserialize)]

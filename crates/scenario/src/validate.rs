@@ -15,6 +15,7 @@ use crate::{
     COLORMAPS, FIELDS, MAX_PARTICLES,
 };
 use hefp_core::boundary::{Domain, SideKind, SIDE_NAMES};
+use hefp_core::burn::Detonator;
 use hefp_core::eos::Eos;
 use hefp_core::material::{self, Preset};
 use hefp_core::{Geometry, Material, Numerics};
@@ -57,6 +58,7 @@ pub(crate) fn parse(text: &str, file_name: &str) -> Result<Scenario> {
     let materials = check.materials(file.material)?;
     let bodies = check.bodies(file.body, &materials, run.geometry, domain.as_ref())?;
     let deposits = check.deposits(file.deposit, run.geometry)?;
+    let detonators = check.detonators(file.detonator, &materials, &bodies)?;
     let output = check.output(file.output, run.end_time)?;
     Ok(Scenario {
         file_name: file_name.to_string(),
@@ -67,6 +69,7 @@ pub(crate) fn parse(text: &str, file_name: &str) -> Result<Scenario> {
         materials,
         bodies,
         deposits,
+        detonators,
         output,
     })
 }
@@ -307,6 +310,9 @@ impl Check<'_> {
             if let Some(c) = &m.cracks {
                 self.checked_table(&path.key("cracks"), c, "crack model", || c.validate())?;
             }
+            if let Some(d) = &m.detonation {
+                self.checked_table(&path.key("detonation"), d, "detonation", || d.validate())?;
+            }
             let material = Material {
                 name,
                 eos,
@@ -320,6 +326,7 @@ impl Check<'_> {
                 },
                 specific_heat: m.specific_heat.or(base.as_ref().and_then(|b| b.specific_heat)),
                 cracks: m.cracks.or(base.as_ref().and_then(|b| b.cracks)),
+                detonation: m.detonation.or(base.as_ref().and_then(|b| b.detonation)),
             };
             material.validate().map_err(|msg| self.error(&path, msg))?;
             materials.push(material);
@@ -353,7 +360,13 @@ impl Check<'_> {
                 Ok((eos, None))
             }
             (None, Some(name)) => match material::preset(&name) {
-                Some(p) => Ok((p.eos.clone(), Some(p))),
+                Some(p) => match &p.flaw {
+                    Some(flaw) => Err(self.error(
+                        &path.key("preset"),
+                        format!("the preset `{name}` is flagged and not used: {flaw}. Give the parameters as your own `eos` and `detonation` if you mean to use them"),
+                    )),
+                    None => Ok((p.eos.clone(), Some(p))),
+                },
                 None => {
                     let names: Vec<&str> = material::presets().iter().map(|p| p.name).collect();
                     let hint = suggestion(&name, names.iter().copied());
@@ -428,8 +441,7 @@ impl Check<'_> {
             let shape = self.shape(&path.key("shape"), b.shape)?;
             self.inside(&path.key("shape"), &shape, geometry, domain)?;
             let lattice = self.lattice(&path.key("lattice"), b.lattice, &name, &shape, domain, &mut total)?;
-            let eos = &materials[usize::from(material)].eos;
-            let state = self.state(&path.key("state"), b.state, eos, geometry)?;
+            let state = self.state(&path.key("state"), b.state, &materials[usize::from(material)], geometry)?;
             self.masses(&path.key("state").key("density"), &state, &lattice, &shape, geometry, domain)?;
             let piece = match b.part_of {
                 None => i as u32,
@@ -742,9 +754,21 @@ impl Check<'_> {
         Ok(())
     }
 
-    fn state(&self, path: &FieldPath, raw: schema::State, eos: &Eos, geometry: Geometry) -> Result<State> {
+    fn state(&self, path: &FieldPath, raw: schema::State, material: &Material, geometry: Geometry) -> Result<State> {
+        let eos = &material.eos;
         let density = self.positive(&path.key("density"), raw.density, "density in kg/m^3")?;
         let energy = match (raw.pressure, raw.energy) {
+            // An explosive starts unreacted, holding its detonation energy.
+            (p, e) if material.detonation.is_some() => {
+                if let Some(key) = [(p, "pressure"), (e, "energy")].into_iter().find(|q| q.0.is_some()).map(|q| q.1) {
+                    return Err(self.error(
+                        &path.key(key),
+                        format!("material `{}` is an explosive: it starts unreacted with its detonation energy E0/rho0, so its state takes no {key}", material.name),
+                    ));
+                }
+                let d = material.detonation.expect("explosive");
+                d.energy_per_volume / material.initial_density().unwrap_or(density)
+            }
             (Some(_), Some(_)) => {
                 return Err(self.error(
                     &path.key("energy"),
@@ -820,6 +844,89 @@ impl Check<'_> {
                     center: self.point(&path.key("center"), d.center, "coordinate in m")?,
                     radius: self.positive(&path.key("radius"), d.radius, "radius in m")?,
                     energy: self.positive(&path.key("energy"), d.energy, unit)?,
+                })
+            })
+            .collect()
+    }
+
+    /// The detonators, each with the keys of its kind; explosives and detonators come
+    /// together (a detonator with nothing to light, or an explosive never lit, is a
+    /// mistake).
+    fn detonators(
+        &self,
+        raw: Vec<schema::Detonator>,
+        materials: &[Material],
+        bodies: &[Body],
+    ) -> Result<Vec<Detonator>> {
+        let explosive = |b: &Body| materials[usize::from(b.material)].detonation.is_some();
+        let list = root().key("detonator");
+        if raw.is_empty() {
+            if let Some(b) = bodies.iter().find(|b| explosive(b)) {
+                let k = bodies.iter().position(|o| o.name == b.name).unwrap_or(0);
+                return Err(self.error(
+                    &root().key("body").index(k).key("material"),
+                    format!(
+                        "body `{}` is made of the explosive `{}`, but no [[detonator]] lights it: add one, e.g. [[detonator]] type = \"point\", at = [x, y] (m), time = 0 (s)",
+                        b.name,
+                        materials[usize::from(b.material)].name
+                    ),
+                ));
+            }
+            return Ok(Vec::new());
+        }
+        if !bodies.iter().any(explosive) {
+            return Err(self.error(
+                &list.index(0),
+                "a detonator needs an explosive to light: no body is made of a material with `detonation`",
+            ));
+        }
+        raw.into_iter()
+            .enumerate()
+            .map(|(i, d)| {
+                let path = list.index(i);
+                let given = [("at", d.at), ("from", d.from), ("to", d.to), ("normal", d.normal)];
+                for (key, value) in given {
+                    let wanted = d.kind.keys().contains(&key);
+                    if value.is_some() && !wanted {
+                        return Err(self.error(
+                            &path.key(key),
+                            format!(
+                                "a {} detonator takes {} (and `time`), not `{key}`",
+                                d.kind.name(),
+                                listed(d.kind.keys(), "and")
+                            ),
+                        ));
+                    }
+                }
+                let point = |key: &str, v: Option<schema::Pair>| -> Result<[f64; 2]> {
+                    match v {
+                        Some(v) => self.point(&path.key(key), v, "coordinate in m"),
+                        None => Err(self
+                            .error(&path, format!("a {} detonator needs `{key}`, a point [x, y] in m", d.kind.name()))),
+                    }
+                };
+                let time = self.non_negative(&path.key("time"), d.time, "time in s")?;
+                Ok(match d.kind {
+                    schema::DetonatorKind::Point => Detonator::Point { at: point("at", d.at)?, time },
+                    schema::DetonatorKind::Line => {
+                        Detonator::Line { from: point("from", d.from)?, to: point("to", d.to)?, time }
+                    }
+                    schema::DetonatorKind::Plane => {
+                        let at = point("at", d.at)?;
+                        let normal = match d.normal {
+                            Some(v) => self.point(&path.key("normal"), v, "normal vector component")?,
+                            None => {
+                                return Err(self.error(
+                                    &path,
+                                    "a plane detonator needs `normal`, the direction [nx, ny] across its line",
+                                ))
+                            }
+                        };
+                        if normal[0] == 0.0 && normal[1] == 0.0 {
+                            return Err(self.error(&path.key("normal"), "the normal must not be [0, 0]"));
+                        }
+                        Detonator::Plane { at, normal, time }
+                    }
                 })
             })
             .collect()

@@ -15,7 +15,8 @@ fn the_documented_example_builds() {
 }
 
 /// The tables of presets in `docs/scenarios.md` list every preset: a gas with its
-/// density (last column), a metal with ρ0, c0, G0 and Y0 (columns 2–5, GPa for moduli).
+/// density (last column), a metal with ρ0, c0, G0 and Y0 (columns 2–5, GPa for moduli),
+/// an explosive with ρ0, D_CJ, P_CJ and E0 (GPa).
 #[test]
 fn the_documented_presets_are_the_library() {
     let doc = include_str!("../../../docs/scenarios.md");
@@ -27,7 +28,13 @@ fn the_documented_presets_are_the_library() {
         let row = doc.lines().find(|l| l.starts_with(&start)).unwrap_or_else(|| panic!("no row for `{}`", p.name));
         let c = cells(row);
         let number = |k: usize| c[k].parse::<f64>().unwrap_or_else(|_| panic!("{row}: column {k}"));
-        if p.strength.is_none() {
+        if let Some(d) = p.detonation {
+            assert_eq!(number(1), p.reference_density, "{row}: rho0");
+            assert_eq!(number(2), d.velocity, "{row}: D");
+            assert!((number(3) * 1e9 / d.pressure - 1.0).abs() < 1e-9, "{row}: P_CJ");
+            assert!((number(4) * 1e9 / d.energy_per_volume - 1.0).abs() < 1e-9, "{row}: E0");
+            assert_eq!(row.contains("flagged"), p.flaw.is_some(), "{row}: flag");
+        } else if p.strength.is_none() {
             assert!(row.ends_with(&format!(" | {} |", p.reference_density)), "{row}: density {}", p.reference_density);
         } else {
             let value = |name: &str| p.parameter(name).map(|q| q.value).unwrap_or(f64::NAN);
@@ -40,6 +47,7 @@ fn the_documented_presets_are_the_library() {
     let table = |header: &str| {
         doc.lines().skip_while(|l| !l.starts_with(header)).skip(2).take_while(|l| l.starts_with('|')).count()
     };
-    let rows = table("| `preset` | γ |") + table("| `preset` | ρ0, kg/m^3 |");
+    let rows =
+        table("| `preset` | γ |") + table("| `preset` | ρ0, kg/m^3 | c0") + table("| `preset` | ρ0, kg/m^3 | D_CJ");
     assert_eq!(rows, presets.len(), "the tables have rows for presets that do not exist");
 }

@@ -1,10 +1,11 @@
 //! Equations of state: pointwise functions of density and specific internal energy.
 //!
 //! Nothing here knows about particles or neighbours. Each model is one file; [`Eos`]
-//! dispatches. Later models (JWL, Isenberg–Schuster, Murnaghan) are added as variants
+//! dispatches. Later models (Isenberg–Schuster, Murnaghan) are added as variants
 //! beside these.
 
 pub mod ideal_gas;
+pub mod jwl;
 pub mod mie_gruneisen;
 pub mod polynomial;
 
@@ -19,6 +20,9 @@ pub enum Eos {
     MieGruneisen { rho0: f64, c0: f64, s: f64, gamma0: f64 },
     /// The seed's polynomial (12)–(13): ρ0 (kg/m³), k1, k2, k3 (Pa), γ0.
     Polynomial { rho0: f64, k1: f64, k2: f64, k3: f64, gamma0: f64 },
+    /// Jones–Wilkins–Lee detonation products (spec §2): ρ0 (kg/m³) of the explosive,
+    /// A, B (Pa), R1, R2, ω.
+    Jwl { rho0: f64, a: f64, b: f64, r1: f64, r2: f64, omega: f64 },
 }
 
 impl Eos {
@@ -30,6 +34,7 @@ impl Eos {
             Eos::Polynomial { rho0, k1, k2, k3, gamma0 } => {
                 polynomial::Coefficients { rho0, k1, k2, k3, gamma0 }.pressure(rho, e)
             }
+            Eos::Jwl { rho0, a, b, r1, r2, omega } => jwl::Jwl { rho0, a, b, r1, r2, omega }.pressure(rho, e),
         }
     }
 
@@ -41,6 +46,7 @@ impl Eos {
             Eos::Polynomial { rho0, k1, k2, k3, gamma0 } => {
                 polynomial::Coefficients { rho0, k1, k2, k3, gamma0 }.sound_speed(rho, e)
             }
+            Eos::Jwl { rho0, a, b, r1, r2, omega } => jwl::Jwl { rho0, a, b, r1, r2, omega }.sound_speed(rho, e),
         }
     }
 
@@ -52,6 +58,7 @@ impl Eos {
             Eos::Polynomial { rho0, k1, k2, k3, gamma0 } => {
                 polynomial::Coefficients { rho0, k1, k2, k3, gamma0 }.energy(rho, p)
             }
+            Eos::Jwl { rho0, a, b, r1, r2, omega } => jwl::Jwl { rho0, a, b, r1, r2, omega }.energy(rho, p),
         }
     }
 
@@ -62,22 +69,26 @@ impl Eos {
             Eos::IdealGas { gamma } => 0.5 * (gamma + 1.0),
             Eos::MieGruneisen { s, .. } => s,
             Eos::Polynomial { k1, k2, .. } => 0.5 * k2 / k1,
+            // The strong-shock limit of the expanded products, an ideal gas of γ = 1 + ω.
+            Eos::Jwl { omega, .. } => 0.5 * (omega + 2.0),
         }
     }
 
-    /// Lowest pressure the material can carry (Pa): 0 for a gas, which cannot pull; a
-    /// solid takes any tension (spall is the crack model's business).
+    /// Lowest pressure the material can carry (Pa): 0 for a gas (detonation products
+    /// too), which cannot pull; a solid takes any tension (spall is the crack model's
+    /// business).
     pub fn min_pressure(&self) -> f64 {
         match *self {
-            Eos::IdealGas { .. } => 0.0,
+            Eos::IdealGas { .. } | Eos::Jwl { .. } => 0.0,
             Eos::MieGruneisen { .. } | Eos::Polynomial { .. } => f64::NEG_INFINITY,
         }
     }
 
-    /// Reference (zero-pressure) density of a solid (kg/m³); none for a gas.
+    /// Reference (zero-pressure) density of a solid (kg/m³); none for a gas (the ρ0 of
+    /// detonation products is the explosive's, where they are not at zero pressure).
     pub fn reference_density(&self) -> Option<f64> {
         match *self {
-            Eos::IdealGas { .. } => None,
+            Eos::IdealGas { .. } | Eos::Jwl { .. } => None,
             Eos::MieGruneisen { rho0, .. } | Eos::Polynomial { rho0, .. } => Some(rho0),
         }
     }
@@ -103,6 +114,14 @@ impl Eos {
                 not_negative("k2", k2)?;
                 not_negative("k3", k3)?;
                 not_negative("gamma0", gamma0)
+            }
+            Eos::Jwl { rho0, a, b, r1, r2, omega } => {
+                positive("rho0", rho0)?;
+                not_negative("a", a)?;
+                not_negative("b", b)?;
+                positive("r1", r1)?;
+                positive("r2", r2)?;
+                positive("omega", omega)
             }
         }
     }

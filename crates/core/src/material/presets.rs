@@ -13,6 +13,7 @@
 //! (carbon dioxide, xenon).
 
 use super::{Material, ROOM_TEMPERATURE};
+use crate::burn::Detonation;
 use crate::damage::{Cracks, Degradation};
 use crate::eos::Eos;
 use crate::strength::{MeltLaw, SteinbergGuinan, Strength, Viscosity};
@@ -55,6 +56,10 @@ pub struct Preset {
     pub viscosity: Option<Viscosity>,
     pub specific_heat: Option<f64>,
     pub cracks: Option<Cracks>,
+    pub detonation: Option<Detonation>,
+    /// Why the preset must not be used as it stands (a row failing its consistency
+    /// check), if it must not.
+    pub flaw: Option<String>,
 }
 
 impl Preset {
@@ -67,6 +72,7 @@ impl Preset {
             viscosity: self.viscosity,
             specific_heat: self.specific_heat,
             cracks: self.cracks,
+            detonation: self.detonation,
         }
     }
 
@@ -92,13 +98,21 @@ pub fn eos_kind(eos: &Eos) -> &'static str {
         Eos::IdealGas { .. } => "ideal_gas",
         Eos::MieGruneisen { .. } => "mie_gruneisen",
         Eos::Polynomial { .. } => "polynomial",
+        Eos::Jwl { .. } => "jwl",
     }
 }
 
 /// Every preset, in the order `hefp materials` lists them.
 pub fn presets() -> &'static [Preset] {
     static ALL: OnceLock<Vec<Preset>> = OnceLock::new();
-    ALL.get_or_init(|| GASES.iter().map(Gas::preset).chain(METALS.iter().map(Metal::preset)).collect())
+    ALL.get_or_init(|| {
+        GASES
+            .iter()
+            .map(Gas::preset)
+            .chain(METALS.iter().map(Metal::preset))
+            .chain(EXPLOSIVES.iter().map(Explosive::preset))
+            .collect()
+    })
 }
 
 /// The preset called `name`, ignoring case; a space or `-` counts as `_`
@@ -163,6 +177,8 @@ impl Gas {
             viscosity: None,
             specific_heat: None,
             cracks: None,
+            detonation: None,
+            flaw: None,
         }
     }
 }
@@ -271,9 +287,161 @@ impl Metal {
             viscosity: self.viscosity,
             specific_heat: Some(self.specific_heat),
             cracks: self.cracks,
+            detonation: None,
+            flaw: None,
         }
     }
 }
+
+/// An explosive: JWL products and its CJ detonation, as the table below writes it.
+struct Explosive {
+    name: &'static str,
+    description: &'static str,
+    /// ρ0 kg/m³, D_CJ m/s, P_CJ Pa.
+    cj: [f64; 3],
+    /// A Pa, B Pa, R1, R2, ω, E0 J/m³.
+    jwl: [f64; 6],
+    source: &'static str,
+}
+
+const DOBRATZ: &str =
+    "Dobratz & Crawford, LLNL Explosives Handbook, UCRL-52997 (1985), via shared/data/materials.md [L]";
+const DOBRATZ_S: &str = "the German encyclopaedia article \"Zustandsgleichung von Jones-Wilkins-Lee\", citing UCRL-52997, via shared/data/materials.md [S]";
+
+impl Explosive {
+    fn preset(&self) -> Preset {
+        let [rho0, d, p_cj] = self.cj;
+        let [a, b, r1, r2, omega, e0] = self.jwl;
+        let eos = Eos::Jwl { rho0, a, b, r1, r2, omega };
+        let detonation = Detonation { velocity: d, pressure: p_cj, energy_per_volume: e0, ramp: 2.0, cj_volume: false };
+        let check = crate::burn::CjCheck::of(&eos, rho0, &detonation);
+        let flaw = (!check.consistent()).then(|| {
+            format!(
+                "its JWL row fails the CJ consistency check: the products' pressure at the CJ point is {:+.1} % off P_CJ and their isentrope's slope {:+.1} % off the Rayleigh line's (tolerance {} %)",
+                100.0 * (check.pressure_ratio - 1.0),
+                100.0 * (check.slope_ratio - 1.0),
+                100.0 * crate::burn::CJ_TOLERANCE
+            )
+        });
+        let q = |name, value, unit| Parameter { name, value, unit, source: self.source };
+        // The products at the explosive's density holding the whole detonation energy.
+        let e = e0 / rho0;
+        let reference_pressure = eos.pressure(rho0, e);
+        Preset {
+            name: self.name,
+            description: self.description,
+            eos,
+            reference_density: rho0,
+            reference_pressure,
+            reference_temperature: ROOM_TEMPERATURE,
+            parameters: vec![
+                q("rho0", rho0, "kg/m^3"),
+                q("a", a, "Pa"),
+                q("b", b, "Pa"),
+                q("r1", r1, "-"),
+                q("r2", r2, "-"),
+                q("omega", omega, "-"),
+                q("detonation velocity", d, "m/s"),
+                q("detonation pressure", p_cj, "Pa"),
+                q("detonation energy_per_volume", e0, "J/m^3"),
+                Parameter {
+                    name: "detonation ramp",
+                    value: 2.0,
+                    unit: "spacings",
+                    source: "hefp default (burn ramp width)",
+                },
+                Parameter { name: "reference density", value: rho0, unit: "kg/m^3", source: self.source },
+                Parameter {
+                    name: "reference pressure",
+                    value: reference_pressure,
+                    unit: "Pa",
+                    source: "the products at rho0 holding E0 (the explosive starts with E = E0/rho0, inert until lit)",
+                },
+                Parameter {
+                    name: "reference temperature",
+                    value: ROOM_TEMPERATURE,
+                    unit: "K",
+                    source: "the unreacted explosive at room temperature",
+                },
+            ],
+            strength: Strength::None,
+            viscosity: None,
+            specific_heat: None,
+            cracks: None,
+            detonation: Some(detonation),
+            flaw,
+        }
+    }
+}
+
+/// GPa in Pa.
+const GPA: f64 = 1e9;
+
+const EXPLOSIVES: [Explosive; 9] = [
+    Explosive {
+        name: "tnt",
+        description: "TNT, cast",
+        cj: [1630.0, 6930.0, 21.0 * GPA],
+        jwl: [371.2 * GPA, 3.231 * GPA, 4.15, 0.95, 0.30, 7.0 * GPA],
+        source: DOBRATZ,
+    },
+    Explosive {
+        name: "tnt_alternate",
+        description: "TNT, the second JWL set",
+        cj: [1630.0, 6930.0, 21.0 * GPA],
+        jwl: [373.8 * GPA, 3.747 * GPA, 4.15, 0.90, 0.35, 6.0 * GPA],
+        source: DOBRATZ_S,
+    },
+    Explosive {
+        name: "composition_b",
+        description: "Composition B (RDX/TNT 64/36)",
+        cj: [1717.0, 7980.0, 29.5 * GPA],
+        jwl: [524.2 * GPA, 7.678 * GPA, 4.20, 1.10, 0.34, 8.5 * GPA],
+        source: DOBRATZ_S,
+    },
+    Explosive {
+        name: "octol",
+        description: "Octol 75/25 (HMX/TNT)",
+        cj: [1821.0, 8480.0, 34.2 * GPA],
+        jwl: [748.6 * GPA, 13.38 * GPA, 4.50, 1.20, 0.38, 9.6 * GPA],
+        source: DOBRATZ,
+    },
+    Explosive {
+        name: "lx_14",
+        description: "LX-14 (HMX/Estane 95.5/4.5)",
+        cj: [1835.0, 8800.0, 37.0 * GPA],
+        jwl: [826.1 * GPA, 17.24 * GPA, 4.55, 1.32, 0.38, 10.2 * GPA],
+        source: DOBRATZ,
+    },
+    Explosive {
+        name: "petn",
+        description: "PETN (low confidence)",
+        cj: [1770.0, 8300.0, 33.5 * GPA],
+        jwl: [617.0 * GPA, 16.93 * GPA, 4.40, 1.20, 0.25, 10.1 * GPA],
+        source: DOBRATZ,
+    },
+    Explosive {
+        name: "c4",
+        description: "C-4 (low confidence)",
+        cj: [1601.0, 8190.0, 28.0 * GPA],
+        jwl: [609.8 * GPA, 12.95 * GPA, 4.50, 1.40, 0.25, 9.0 * GPA],
+        source: DOBRATZ,
+    },
+    Explosive {
+        name: "pbx_9501",
+        description: "PBX 9501 (HMX/Estane/BDNPA-F 95/2.5/2.5)",
+        cj: [1840.0, 8800.0, 37.0 * GPA],
+        jwl: [852.4 * GPA, 18.02 * GPA, 4.55, 1.30, 0.38, 10.2 * GPA],
+        source: DOBRATZ,
+    },
+    Explosive {
+        name: "hmx",
+        description: "HMX",
+        cj: [1891.0, 9110.0, 42.0 * GPA],
+        jwl: [778.3 * GPA, 7.071 * GPA, 4.20, 1.00, 0.30, 10.5 * GPA],
+        source: DOBRATZ,
+    },
+];
 
 /// Mbar⁻¹ in Pa⁻¹.
 const PER_MBAR: f64 = 1e-11;
@@ -471,6 +639,26 @@ const GASES: [Gas; 9] = [
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_explosive_passes_the_cj_check_or_is_flagged() {
+        // UCRL-52997's rows as shared/data/materials.md gives them: seven agree with
+        // their CJ state to within 0.2 %; PBX 9501's and HMX's do not (2–3 %).
+        let mut flagged = Vec::new();
+        for p in presets().iter().filter(|p| p.detonation.is_some()) {
+            let d = p.detonation.expect("explosive");
+            let check = crate::burn::CjCheck::of(&p.eos, p.reference_density, &d);
+            assert_eq!(p.flaw.is_some(), !check.consistent(), "{}: {check:?}", p.name);
+            if p.flaw.is_some() {
+                flagged.push(p.name);
+            } else {
+                // Γ_CJ = ρ0 D²/P_CJ − 1 in the handbook's band.
+                let g = p.reference_density * d.velocity * d.velocity / d.pressure - 1.0;
+                assert!((2.6..3.0).contains(&g), "{}: Γ_CJ {g}", p.name);
+            }
+        }
+        assert_eq!(flagged, ["pbx_9501", "hmx"]);
+    }
 
     /// The molar gas constant in J/(mol K) (exact since the 2019 SI).
     const R: f64 = 8.314_462_618;
