@@ -1169,3 +1169,195 @@ at = [0.0, 0.005]
     }
     Ok(LightingResult { across, particles: n, shadowed, max_error: worst, rms_error: (sum2 / n as f64).sqrt() })
 }
+
+/// Gurney velocities √(2E) (m/s) of the library's explosives (Kennedy 1970; Cooper,
+/// Explosives Engineering, 1996; via shared/data/experiments.md [L]).
+pub const GURNEY: [(&str, f64); 4] = [("tnt", 2440.0), ("composition_b", 2700.0), ("octol", 2800.0), ("petn", 2930.0)];
+
+/// A metal driven by an explosive, against Gurney.
+#[derive(Clone, Debug)]
+pub struct GurneyResult {
+    pub explosive: &'static str,
+    /// Metal-to-charge mass ratio M/C and the Gurney velocity for it (m/s).
+    pub mass_ratio: f64,
+    pub gurney: f64,
+    /// (t in s, how far the metal has gone (see each problem), its velocity in m/s)
+    /// at the station, at equal intervals.
+    pub record: Vec<(f64, f64, f64)>,
+    /// Total energy at the end over that at the start, minus one.
+    pub energy_drift: f64,
+}
+
+/// √(2E) (m/s) and density (kg/m³) of an explosive of [`GURNEY`].
+fn gurney_explosive(explosive: &str) -> Result<(f64, f64)> {
+    let sqrt_2e = GURNEY
+        .iter()
+        .find(|g| g.0 == explosive)
+        .map(|g| g.1)
+        .ok_or_else(|| anyhow!("no Gurney velocity for {explosive}"))?;
+    let preset = hefp_core::material::preset(explosive).ok_or_else(|| anyhow!("no preset {explosive}"))?;
+    Ok((sqrt_2e, preset.reference_density))
+}
+
+/// Runs a scenario to its end, recording `(t, position, velocity)` of `measure` at
+/// `stops` equal intervals (and the position at the start); with the energy drift.
+fn metal_history(
+    text: &str,
+    name: &str,
+    stops: usize,
+    measure: impl Fn(&Simulation) -> (f64, f64),
+) -> Result<(f64, Vec<(f64, f64, f64)>, f64)> {
+    let scenario = Scenario::parse(text, name).map_err(|e| anyhow!("{e}"))?;
+    let end = scenario.run.end_time;
+    let mut sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
+    let before = Totals::of(&sim.particles).energy();
+    let start = measure(&sim).0;
+    let mut record = Vec::new();
+    for k in 1..=stops {
+        let stop = end * k as f64 / stops as f64;
+        while sim.time < stop {
+            sim.step(stop).map_err(|e| anyhow!("{name}: {e}"))?;
+        }
+        let (x, v) = measure(&sim);
+        record.push((sim.time, x, v));
+    }
+    Ok((start, record, Totals::of(&sim.particles).energy() / before - 1.0))
+}
+
+/// Mass means of (position component, velocity) over the copper (material 1) whose
+/// `along` coordinate is within 2 mm of `station`.
+fn station_mean(sim: &Simulation, station: f64, along_x: bool, value: impl Fn(usize) -> (f64, f64)) -> (f64, f64) {
+    let p = &sim.particles;
+    let (mut m, mut a, mut b) = (0.0, 0.0, 0.0);
+    for i in 0..p.len() {
+        let at = if along_x { p.x[i] } else { p.y[i] };
+        if p.material[i] == 1 && (at - station).abs() < 0.002 {
+            let (u, v) = value(i);
+            m += p.mass[i];
+            a += p.mass[i] * u;
+            b += p.mass[i] * v;
+        }
+    }
+    (a / m, b / m)
+}
+
+/// The cylinder test: a copper tube, inner radius 13 mm and wall 2.6 mm (the standard
+/// 1-inch test at `spacing` = 1 mm), 300 mm long between rigid walls at z = 0 and 300 mm,
+/// filled with the explosive and lit on the axis at z = 0; the wall's radial velocity at
+/// z = 100 mm (mass mean of the copper within 2 mm of the station) until 60 µs, when the
+/// wall has expanded to about five times its radius. The far wall keeps the products
+/// from blowing out of the tube's end along the axis (where a run of Composition B
+/// failed, see docs/verification.md); its reflection reaches the station after 60 µs.
+pub fn cylinder_test(explosive: &'static str, spacing: f64) -> Result<GurneyResult> {
+    let (r1, r2, length, station) = (0.013f64, 0.0156f64, 0.3f64, 0.1f64);
+    let (sqrt_2e, rho_e) = gurney_explosive(explosive)?;
+    let text = format!(
+        r#"# Cylinder test: copper tube filled with {explosive}, lit on the axis at the closed end.
+[run]
+name = "cylinder_test"
+geometry = "axisymmetric"
+end_time = 60e-6
+[domain]
+min = [0.0, 0.0]
+max = [0.2, {length}]
+xmin = "axis"
+ymin = "wall"
+ymax = "wall"
+[numerics.cloud]
+split_ratio = 2.0
+[[material]]
+preset = "{explosive}"
+[[material]]
+preset = "copper"
+viscosity = {{ eta0 = 0.0, t0 = 0.0 }}
+[[body]]
+name = "charge"
+material = "{explosive}"
+shape = {{ type = "rectangle", min = [0.0, 0.0], max = [{r1}, {length}] }}
+lattice = {{ type = "square", spacing = {spacing} }}
+state = {{ density = {rho_e} }}
+[[body]]
+name = "tube"
+material = "copper"
+shape = {{ type = "rectangle", min = [{r1}, 0.0], max = [{r2}, {length}] }}
+lattice = {{ type = "square", spacing = {spacing} }}
+state = {{ density = 8930.0, pressure = 0.0 }}
+[[detonator]]
+type = "point"
+at = [0.0, 0.0]
+"#
+    );
+    // Position: the wall's mean radius over its initial one; velocity: radial.
+    let wall = |sim: &Simulation| station_mean(sim, station, false, |i| (sim.particles.x[i], sim.particles.vx[i]));
+    let (r0, mut record, energy_drift) = metal_history(&text, "cylinder_test.toml", 30, wall)?;
+    for q in &mut record {
+        q.1 /= r0;
+    }
+    let mass_ratio = 8930.0 * (r2 * r2 - r1 * r1) / (rho_e * r1 * r1);
+    Ok(GurneyResult { explosive, mass_ratio, gurney: sqrt_2e / (mass_ratio + 0.5).sqrt(), record, energy_drift })
+}
+
+/// The symmetric sandwich with a grazing detonation, planar: a 10 mm charge between two
+/// copper plates, M/C = 1 (both plates over the charge), 200 mm long between rigid end
+/// walls, modelled as its half on the mirror y = 0 (5 mm of explosive and one plate of
+/// thickness ρ_e a/ρ_cu), lit by a plane detonator across the charge at x = 0, `per_mm`
+/// particles per mm. The plate's speed (mass mean of |v| over the copper within 2 mm of
+/// x = 100 mm) is recorded until 50 µs, when the plate there has travelled about 15
+/// half-thicknesses of the charge. Without insertion: with the products' particles split
+/// as they spread (split ratio 2), an inserted particle overshot its energy floor in one
+/// step and the run stopped at 25 µs (docs/verification.md).
+pub fn sandwich(explosive: &'static str, per_mm: usize) -> Result<GurneyResult> {
+    let (sqrt_2e, rho_e) = gurney_explosive(explosive)?;
+    let (half, length, station) = (0.005f64, 0.2f64, 0.1f64);
+    let s = 1e-3 / per_mm as f64;
+    // M/C = 1: each plate weighs half the charge, ρ_cu b = ρ_e a, rounded to spacings.
+    let b = ((half * rho_e / 8930.0) / s).round().max(1.0) * s;
+    let end = 50e-6;
+    let text = format!(
+        r#"# Symmetric Gurney sandwich, grazing detonation, half on its mirror plane.
+[run]
+name = "sandwich"
+geometry = "planar"
+end_time = {end}
+[domain]
+min = [0.0, 0.0]
+max = [{length}, 0.2]
+xmin = "wall"
+xmax = "wall"
+ymin = "wall"
+[[material]]
+preset = "{explosive}"
+[[material]]
+preset = "copper"
+viscosity = {{ eta0 = 0.0, t0 = 0.0 }}
+[[body]]
+name = "charge"
+material = "{explosive}"
+shape = {{ type = "rectangle", min = [0.0, 0.0], max = [{length}, {half}] }}
+lattice = {{ type = "square", spacing = {s} }}
+state = {{ density = {rho_e} }}
+[[body]]
+name = "plate"
+material = "copper"
+shape = {{ type = "rectangle", min = [0.0, {half}], max = [{length}, {y1}] }}
+lattice = {{ type = "square", spacing = {s} }}
+state = {{ density = 8930.0, pressure = 0.0 }}
+[[detonator]]
+type = "plane"
+at = [0.0, 0.0]
+normal = [1.0, 0.0]
+"#,
+        y1 = half + b
+    );
+    // Position: the plate's travel over the charge's half thickness; velocity: |v|.
+    let plate = |sim: &Simulation| {
+        let p = &sim.particles;
+        station_mean(sim, station, true, |i| (p.y[i], p.vx[i].hypot(p.vy[i])))
+    };
+    let (y0, mut record, energy_drift) = metal_history(&text, "sandwich.toml", 25, plate)?;
+    for q in &mut record {
+        q.1 = (q.1 - y0) / half;
+    }
+    let mass_ratio = 8930.0 * b / (rho_e * half);
+    Ok(GurneyResult { explosive, mass_ratio, gurney: sqrt_2e / (mass_ratio + 1.0 / 3.0).sqrt(), record, energy_drift })
+}

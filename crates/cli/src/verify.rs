@@ -281,6 +281,10 @@ pub fn run(out: &Path, quick: bool) -> Result<()> {
     atomic::write(&out.join("report.md"), md.as_bytes())?;
     lighting(&mut md)?;
     atomic::write(&out.join("report.md"), md.as_bytes())?;
+    cylinder(&mut md, out, scale)?;
+    atomic::write(&out.join("report.md"), md.as_bytes())?;
+    sandwich(&mut md)?;
+    atomic::write(&out.join("report.md"), md.as_bytes())?;
     print!("{md}");
     eprintln!("report written to {}", out.join("report.md").display());
     Ok(())
@@ -384,6 +388,69 @@ fn detonation(md: &mut String, out: &Path) -> Result<()> {
         }
     }
     writeln!(md, "\n![Taylor wave](detonation_taylor_wave.png)\n\nTargets: front speed within 1 % of D_CJ; at 800 per 50 mm the peak within 5 % of P_CJ and the γ-law Taylor wave within 3 % (L1): {}\n", pass(ok))?;
+    Ok(())
+}
+
+/// The cylinder test against Gurney: TNT in a quick run, four explosives in a full one.
+fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
+    writeln!(md, "## Cylinder test (copper tube, inner radius 13 mm, wall 2.6 mm, 200 mm long on a wall, lit on the axis; 1 mm spacing)\n\nWall: the mass mean of the copper within 2 mm of z = 100 mm. Gurney: `√(2E) (M/C + 1/2)^(−1/2)` with the tabulated √(2E).\n\n| explosive | M/C | √(2E), m/s | Gurney, m/s | wall at R/R0 ≈ 2, m/s | at the end, m/s | R/R0 at the end | error at the end | energy drift |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|")?;
+    let mut ok = true;
+    let list: &[&'static str] = if scale > 1 { &["tnt"] } else { &["tnt", "composition_b", "octol", "petn"] };
+    for &explosive in list {
+        let r = verification::cylinder_test(explosive, 0.001)?;
+        let &(_, expansion, v) = r.record.last().expect("a record");
+        let at2 = r.record.iter().find(|q| q.1 >= 2.0).map_or(f64::NAN, |q| q.2);
+        let e = v / r.gurney - 1.0;
+        ok &= e.abs() <= 0.05;
+        let sqrt_2e = verification::GURNEY.iter().find(|g| g.0 == explosive).map_or(f64::NAN, |g| g.1);
+        writeln!(
+            md,
+            "| {explosive} | {:.2} | {sqrt_2e:.0} | {:.0} | {at2:.0} | {v:.0} | {expansion:.2} | {:+.1} % | {:.1e} |",
+            r.mass_ratio,
+            r.gurney,
+            100.0 * e,
+            r.energy_drift
+        )?;
+        if explosive == "tnt" {
+            let (t, u): (Vec<f64>, Vec<f64>) = r.record.iter().map(|q| (q.1, q.2)).unzip();
+            let g = vec![r.gurney; t.len()];
+            lineplot::render_lines(
+                &out.join("cylinder_test_tnt.png"),
+                "Cylinder test, TNT in copper: wall velocity at z = 100 mm",
+                "R/R0",
+                "wall velocity [m/s]",
+                &[
+                    lineplot::Series { label: "hefp", x: &t, y: &u, style: lineplot::SeriesStyle::Points },
+                    lineplot::Series { label: "Gurney", x: &t, y: &g, style: lineplot::SeriesStyle::Line },
+                ],
+                false,
+            )
+            .map_err(|e| anyhow!("{e}"))?;
+        }
+    }
+    writeln!(
+        md,
+        "\n![cylinder test](cylinder_test_tnt.png)\n\nTarget: the wall within 5 % of Gurney once well expanded: {}\n",
+        pass(ok)
+    )?;
+    Ok(())
+}
+
+/// The symmetric sandwich with a grazing detonation against Gurney.
+fn sandwich(md: &mut String) -> Result<()> {
+    writeln!(md, "## Symmetric sandwich, grazing detonation (planar, 10 mm TNT between copper plates, M/C = 1, 200 mm long; half on its mirror plane; 2 per mm)\n\nPlate speed: the mass mean of |v| over the copper within 2 mm of x = 100 mm. Gurney: `√(2E) (M/C + 1/3)^(−1/2)`, M both plates, C the charge.\n\n| explosive | M/C | Gurney, m/s | plate at 50 µs, m/s | displacement / half-charge | error | energy drift |\n|---|---:|---:|---:|---:|---:|---:|")?;
+    let r = verification::sandwich("tnt", 2)?;
+    let &(_, d, v) = r.record.last().expect("a record");
+    let e = v / r.gurney - 1.0;
+    writeln!(
+        md,
+        "| tnt | {:.3} | {:.0} | {v:.0} | {d:.1} | {:+.1} % | {:.1e} |",
+        r.mass_ratio,
+        r.gurney,
+        100.0 * e,
+        r.energy_drift
+    )?;
+    writeln!(md, "\nTarget: within 5 % of Gurney: {}\n", pass(e.abs() <= 0.05))?;
     Ok(())
 }
 

@@ -197,8 +197,10 @@ struct Workspace {
     radius: Vec<f64>,
     saved: Particles,
     settings_min_pressure: Vec<f64>,
-    /// Whether each particle is a gas (its internal energy must stay positive).
+    /// Whether each particle is a gas (its internal energy must stay above its floor).
     gas: Vec<bool>,
+    /// Specific internal energy above the floor of each particle's EOS (J/kg).
+    headroom: Vec<f64>,
 }
 
 #[derive(Clone, Debug)]
@@ -421,10 +423,15 @@ impl Simulation {
         let until = t_stop - self.time;
         let p = &self.particles;
         let side = timestep::side_limit(&self.domain, &p.x, &p.y, &p.vx, &p.vy);
+        let mats = &self.materials;
+        self.work.headroom.clear();
+        self.work
+            .headroom
+            .extend((0..p.len()).map(|i| p.e[i] - mats[p.material[i] as usize].eos.energy_floor(p.rho[i])));
         let choice = timestep::choose(
             &self.particles.h,
             &self.particles.c,
-            &self.particles.e,
+            &self.work.headroom,
             &self.work.gas,
             &self.work.rates0,
             &ctl,
@@ -474,6 +481,9 @@ impl Simulation {
         let behind = |i, h, ex, ey| cells::fraction_behind(i, &w.list, pts, h, rz, (ex, ey));
         cloud::maintain(&mut self.particles, &w.list, &self.numerics.cloud, &mut self.cloud_counts, behind);
         if self.particles.len() != before {
+            // A particle split beside a wall or the axis may have put a half across it.
+            let p = &mut self.particles;
+            self.domain.enforce(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
             // Keep the EOS consistent with the merged states, and the neighbours and
             // cells with the particles, for what is read between steps (fragments).
             // Densities and spacings wait for the next step's cells, as they always
@@ -511,7 +521,7 @@ impl Simulation {
         let p = &self.particles;
         let bad = (0..p.len()).into_par_iter().find_first(|&i| {
             let finite = [p.x[i], p.y[i], p.vx[i], p.vy[i], p.rho[i], p.e[i], p.p[i]].iter().all(|v| v.is_finite());
-            !finite || p.rho[i] <= 0.0 || (p.e[i] < 0.0 && !self.is_solid(i))
+            !finite || p.rho[i] <= 0.0 || p.e[i] < self.energy_floor(i)
         });
         let Some(i) = bad else { return Ok(()) };
         let checks: [(&'static str, f64, bool); 7] = [
@@ -520,7 +530,7 @@ impl Simulation {
             ("vx", p.vx[i], p.vx[i].is_finite()),
             ("vy", p.vy[i], p.vy[i].is_finite()),
             ("density", p.rho[i], p.rho[i].is_finite() && p.rho[i] > 0.0),
-            ("specific internal energy", p.e[i], p.e[i].is_finite() && (p.e[i] >= 0.0 || self.is_solid(i))),
+            ("specific internal energy", p.e[i], p.e[i].is_finite() && p.e[i] >= self.energy_floor(i)),
             ("pressure", p.p[i], p.p[i].is_finite()),
         ];
         let (quantity, value, _) = checks.into_iter().find(|c| !c.2).unwrap_or(("state", f64::NAN, false));
@@ -537,10 +547,12 @@ impl Simulation {
         })
     }
 
-    /// Whether particle i's EOS has a reference state (a solid, whose energy is
-    /// measured from it and may fall below zero in tension), unlike a gas.
-    fn is_solid(&self, i: usize) -> bool {
-        !self.materials[self.particles.material[i] as usize].is_gas()
+    /// The lowest energy particle i's EOS allows at its density (J/kg): a gas's where
+    /// its pressure vanishes; none for a solid, whose energy is measured from its
+    /// reference state and may fall below zero in tension.
+    fn energy_floor(&self, i: usize) -> f64 {
+        let p = &self.particles;
+        self.materials[p.material[i] as usize].eos.energy_floor(p.rho[i])
     }
 
     /// The neighbour lists of the last step (for diagnostics and tests).
@@ -550,7 +562,7 @@ impl Simulation {
 
     /// The fragments of solid at the last step ([`crate::fragments`]).
     pub fn fragments(&self) -> Vec<crate::fragments::Fragment> {
-        let solid = |i: usize| self.is_solid(i);
+        let solid = |i: usize| !self.materials[self.particles.material[i] as usize].is_gas();
         crate::fragments::find(&self.particles, &self.work.cells, solid)
     }
 }

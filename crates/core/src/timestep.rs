@@ -4,10 +4,11 @@
 //!   particle's pairs (the signal speed of the pair viscosity);
 //! - volume: `Δt ≤ f_V / |div_i|`, no particle changes its volume by more than `f_V`
 //!   in a step;
-//! - energy: `Δt ≤ ½ e_i / (−de_i/dt)` where the internal energy of a gas falls, so
-//!   that none loses more than half of it in one step (cold gas at a hot interface or
-//!   in a strong expansion would otherwise overshoot to negative energy; a solid's
-//!   energy is measured from its reference state and may pass through zero);
+//! - energy: `Δt ≤ ½ (e_i − e_floor) / (−de_i/dt)` where the internal energy of a gas
+//!   falls, so that none loses more than half of what it has above the floor of its
+//!   EOS (where its pressure vanishes: 0 for an ideal gas) in one step (cold gas at a
+//!   hot interface or in a strong expansion would otherwise overshoot below it; a
+//!   solid's energy is measured from its reference state and may pass through zero);
 //! - sides: `Δt ≤ ½ d_i / w_n`, no particle runs more than half way to a wall or the
 //!   axis in one step (`d_i` its distance to the side, `w_n` its speed towards it);
 //! - growth: `Δt ≤ g Δt_prev`, so that the step rises smoothly after a collapse;

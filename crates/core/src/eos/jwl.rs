@@ -81,6 +81,16 @@ mod tests {
     }
 
     #[test]
+    fn its_energy_floor_is_where_the_pressure_vanishes() {
+        let Jwl { rho0, a, b, r1, r2, omega } = TNT;
+        let eos = crate::eos::Eos::Jwl { rho0, a, b, r1, r2, omega };
+        for rho in [2000.0, 1630.0, 800.0] {
+            let floor = eos.energy_floor(rho);
+            assert!(floor < 0.0 && eos.pressure(rho, floor).abs() < 1e-3, "rho {rho}: floor {floor}");
+        }
+    }
+
+    #[test]
     fn expanded_far_it_is_an_ideal_gas_of_gamma_one_plus_omega() {
         let (rho, e) = (1630.0 / 50.0, 1e6);
         assert!((TNT.pressure(rho, e) / (TNT.omega * rho * e) - 1.0).abs() < 1e-6);

@@ -84,6 +84,17 @@ impl Eos {
         }
     }
 
+    /// Lowest specific internal energy (J/kg) a gas may reach at density `rho`: where
+    /// its pressure vanishes (0 for an ideal gas; below 0 for detonation products, whose
+    /// JWL terms hold pressure of their own). A solid's energy has no floor (−∞).
+    pub fn energy_floor(&self, rho: f64) -> f64 {
+        match *self {
+            Eos::IdealGas { .. } => 0.0,
+            Eos::Jwl { .. } => self.energy_from_pressure(rho, 0.0).min(0.0),
+            Eos::MieGruneisen { .. } | Eos::Polynomial { .. } => f64::NEG_INFINITY,
+        }
+    }
+
     /// Reference (zero-pressure) density of a solid (kg/m³); none for a gas (the ρ0 of
     /// detonation products is the explosive's, where they are not at zero pressure).
     pub fn reference_density(&self) -> Option<f64> {

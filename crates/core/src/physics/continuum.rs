@@ -348,8 +348,10 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                     if apart {
                         let ci = RECONSTRUCTION * pts.rho[i] * pts.c[i].powi(2);
                         let cj = RECONSTRUCTION * pts.rho[j] * pts.c[j].powi(2);
-                        pl += a.clamp(-ci, ci);
-                        pr -= b.clamp(-cj, cj);
+                        // max/min, not clamp: a broken state (negative density) must
+                        // reach the health check, not panic here.
+                        pl += a.max(-ci).min(ci);
+                        pr -= b.max(-cj).min(cj);
                     } else {
                         pl += a;
                         pr -= b;
