@@ -393,7 +393,7 @@ fn detonation(md: &mut String, out: &Path) -> Result<()> {
 
 /// The cylinder test against Gurney: TNT in a quick run, four explosives in a full one.
 fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
-    writeln!(md, "## Cylinder test (copper tube, inner radius 13 mm, wall 2.6 mm, 200 mm long on a wall, lit on the axis; 1 mm spacing)\n\nWall: the mass mean of the copper within 2 mm of z = 100 mm. Gurney: `√(2E) (M/C + 1/2)^(−1/2)` with the tabulated √(2E).\n\n| explosive | M/C | √(2E), m/s | Gurney, m/s | wall at R/R0 ≈ 2, m/s | at the end, m/s | R/R0 at the end | error at the end | energy drift |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|")?;
+    writeln!(md, "## Cylinder test (copper tube, inner radius 13 mm, wall 2.6 mm, 300 mm long between walls, lit on the axis at one end; 1 mm spacing)\n\nWall: the mass mean of the copper within 2 mm of z = 100 mm. Gurney: `√(2E) (M/C + 1/2)^(−1/2)` with the tabulated √(2E).\n\n| explosive | M/C | √(2E), m/s | Gurney, m/s | wall at R/R0 ≈ 2, m/s | at the end, m/s | R/R0 at the end | error at the end | energy drift |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|")?;
     let mut ok = true;
     let list: &[&'static str] = if scale > 1 { &["tnt"] } else { &["tnt", "composition_b", "octol", "petn"] };
     for &explosive in list {

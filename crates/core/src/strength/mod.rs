@@ -109,6 +109,8 @@ impl Strength {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Viscosity {
     pub eta0: f64,
+    /// 0 (the default) for a constant viscosity.
+    #[serde(default)]
     pub t0: f64,
 }
 
