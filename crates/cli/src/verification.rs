@@ -1188,6 +1188,41 @@ pub struct GurneyResult {
     pub energy_drift: f64,
 }
 
+/// The materials and bodies of a Gurney problem: a rectangle of the explosive (`charge`,
+/// [min, max] corners in m) against a rectangle of rate-independent copper (`metal`,
+/// called `metal_name`), on a square lattice of spacing `s`.
+fn charge_against_copper(
+    explosive: &str,
+    rho_e: f64,
+    s: f64,
+    charge: [[f64; 2]; 2],
+    metal: [[f64; 2]; 2],
+    metal_name: &str,
+) -> String {
+    let ([c0, c1], [m0, m1]) = (charge, metal);
+    format!(
+        r#"[[material]]
+preset = "{explosive}"
+[[material]]
+preset = "copper"
+viscosity = {{ eta0 = 0.0 }}
+[[body]]
+name = "charge"
+material = "{explosive}"
+shape = {{ type = "rectangle", min = [{}, {}], max = [{}, {}] }}
+lattice = {{ type = "square", spacing = {s} }}
+state = {{ density = {rho_e} }}
+[[body]]
+name = "{metal_name}"
+material = "copper"
+shape = {{ type = "rectangle", min = [{}, {}], max = [{}, {}] }}
+lattice = {{ type = "square", spacing = {s} }}
+state = {{ density = 8930.0, pressure = 0.0 }}
+"#,
+        c0[0], c0[1], c1[0], c1[1], m0[0], m0[1], m1[0], m1[1]
+    )
+}
+
 /// √(2E) (m/s) and density (kg/m³) of an explosive of [`GURNEY`].
 fn gurney_explosive(explosive: &str) -> Result<(f64, f64)> {
     let sqrt_2e = GURNEY
@@ -1246,8 +1281,9 @@ fn station_mean(sim: &Simulation, station: f64, along_x: bool, value: impl Fn(us
 /// filled with the explosive and lit on the axis at z = 0; the wall's radial velocity at
 /// z = 100 mm (mass mean of the copper within 2 mm of the station) until 60 µs, when the
 /// wall has expanded to about five times its radius. The far wall keeps the products
-/// from blowing out of the tube's end along the axis (where a run of Composition B
-/// failed, see docs/verification.md); its reflection reaches the station after 60 µs.
+/// from blowing out of the tube's end along the axis (with that end open, a run of
+/// Composition B stopped at 28 µs: a particle on the axis of the jet fell below its
+/// energy floor); its reflection reaches the station after 60 µs.
 pub fn cylinder_test(explosive: &'static str, spacing: f64) -> Result<GurneyResult> {
     let (r1, r2, length, station) = (0.013f64, 0.0156f64, 0.3f64, 0.1f64);
     let (sqrt_2e, rho_e) = gurney_explosive(explosive)?;
@@ -1265,27 +1301,18 @@ ymin = "wall"
 ymax = "wall"
 [numerics.cloud]
 split_ratio = 2.0
-[[material]]
-preset = "{explosive}"
-[[material]]
-preset = "copper"
-viscosity = {{ eta0 = 0.0, t0 = 0.0 }}
-[[body]]
-name = "charge"
-material = "{explosive}"
-shape = {{ type = "rectangle", min = [0.0, 0.0], max = [{r1}, {length}] }}
-lattice = {{ type = "square", spacing = {spacing} }}
-state = {{ density = {rho_e} }}
-[[body]]
-name = "tube"
-material = "copper"
-shape = {{ type = "rectangle", min = [{r1}, 0.0], max = [{r2}, {length}] }}
-lattice = {{ type = "square", spacing = {spacing} }}
-state = {{ density = 8930.0, pressure = 0.0 }}
-[[detonator]]
+{bodies}[[detonator]]
 type = "point"
 at = [0.0, 0.0]
-"#
+"#,
+        bodies = charge_against_copper(
+            explosive,
+            rho_e,
+            spacing,
+            [[0.0, 0.0], [r1, length]],
+            [[r1, 0.0], [r2, length]],
+            "tube"
+        )
     );
     // Position: the wall's mean radius over its initial one; velocity: radial.
     let wall = |sim: &Simulation| station_mean(sim, station, false, |i| (sim.particles.x[i], sim.particles.vx[i]));
@@ -1325,29 +1352,19 @@ max = [{length}, 0.2]
 xmin = "wall"
 xmax = "wall"
 ymin = "wall"
-[[material]]
-preset = "{explosive}"
-[[material]]
-preset = "copper"
-viscosity = {{ eta0 = 0.0, t0 = 0.0 }}
-[[body]]
-name = "charge"
-material = "{explosive}"
-shape = {{ type = "rectangle", min = [0.0, 0.0], max = [{length}, {half}] }}
-lattice = {{ type = "square", spacing = {s} }}
-state = {{ density = {rho_e} }}
-[[body]]
-name = "plate"
-material = "copper"
-shape = {{ type = "rectangle", min = [0.0, {half}], max = [{length}, {y1}] }}
-lattice = {{ type = "square", spacing = {s} }}
-state = {{ density = 8930.0, pressure = 0.0 }}
-[[detonator]]
+{bodies}[[detonator]]
 type = "plane"
 at = [0.0, 0.0]
 normal = [1.0, 0.0]
 "#,
-        y1 = half + b
+        bodies = charge_against_copper(
+            explosive,
+            rho_e,
+            s,
+            [[0.0, 0.0], [length, half]],
+            [[0.0, half], [length, half + b]],
+            "plate"
+        )
     );
     // Position: the plate's travel over the charge's half thickness; velocity: |v|.
     let plate = |sim: &Simulation| {

@@ -345,10 +345,7 @@ pub fn light_times(x: &[f64], y: &[f64], h: &[f64], speed: &[Option<f64>], deton
             parent[i] = from;
         }
         done[i] = true;
-        let grand = match parent[i] {
-            Parent::Particle(p) => Parent::Particle(p),
-            other => other,
-        };
+        let grand = parent[i];
         for j in cloud.grid.around(x[i], y[i], 2) {
             if done[j] || speed[j].is_none() || dist(cloud.at(j), cloud.at(i)) > reach(i) {
                 continue;

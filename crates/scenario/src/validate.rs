@@ -861,8 +861,7 @@ impl Check<'_> {
         let explosive = |b: &Body| materials[usize::from(b.material)].detonation.is_some();
         let list = root().key("detonator");
         if raw.is_empty() {
-            if let Some(b) = bodies.iter().find(|b| explosive(b)) {
-                let k = bodies.iter().position(|o| o.name == b.name).unwrap_or(0);
+            if let Some((k, b)) = bodies.iter().enumerate().find(|(_, b)| explosive(b)) {
                 return Err(self.error(
                     &root().key("body").index(k).key("material"),
                     format!(
