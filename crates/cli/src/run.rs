@@ -175,7 +175,7 @@ impl Writer<'_> {
         let (dt, limit) = sim.last_dt.map_or((0.0, "none"), |c| (c.dt, c.limit.name()));
         let _ = writeln!(
             self.csv,
-            "{:.9e},{},{:.6e},{},{},{:.12e},{:.12e},{:.12e},{:.12e},{:.12e},{:.12e},{},{},{}",
+            "{:.9e},{},{:.6e},{},{},{:.12e},{:.12e},{:.12e},{:.12e},{:.12e},{:.12e},{},{},{},{:.6e}",
             sim.time,
             sim.step,
             dt,
@@ -189,7 +189,8 @@ impl Writer<'_> {
             t.energy(),
             sim.cloud_counts.inserted,
             sim.cloud_counts.removed,
-            sim.degenerate_stencils
+            sim.degenerate_stencils,
+            sim.floor_energy
         );
     }
 }
@@ -199,7 +200,7 @@ impl Writer<'_> {
 pub const FRAGMENTS_HEADER: &str = "time_s,fragment,piece,particles,mass,x_m,y_m,vx_m_s,vy_m_s\n";
 
 pub const CSV_HEADER: &str =
-    "time_s,step,dt_s,dt_limit,particles,mass,momentum_x,momentum_y,kinetic_J,internal_J,total_J,inserted,removed,degenerate_stencils\n";
+    "time_s,step,dt_s,dt_limit,particles,mass,momentum_x,momentum_y,kinetic_J,internal_J,total_J,inserted,removed,degenerate_stencils,floor_J\n";
 
 /// Where a run starts: a new simulation, or a checkpoint.
 pub enum Start {
@@ -372,6 +373,7 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
             "mass_drift_relative": (totals.mass - initial.mass) / initial.mass,
             "inserted": sim.cloud_counts.inserted,
             "removed": sim.cloud_counts.removed,
+            "floor_energy_J": sim.floor_energy,
         }
     });
     atomic::write(&dir.join("manifest.json"), serde_json::to_string_pretty(&manifest)?.as_bytes())?;

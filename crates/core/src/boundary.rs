@@ -13,6 +13,7 @@
 //! velocities map as `v' = s ∘ v`, gradients of scalars as `s ∘ ∇f`, and gradients of
 //! vectors as `G'_ab = s_a s_b G_ab`.
 
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -163,12 +164,49 @@ impl Domain {
     /// Puts particles that crossed a side back: reflected at walls and the axis, wrapped
     /// at periodic sides.
     pub fn enforce(&self, x: &mut [f64], y: &mut [f64], vx: &mut [f64], vy: &mut [f64]) {
+        self.sides_pass(x, y, vx, vy, true);
+    }
+
+    /// Reflects particles that crossed a wall or the axis, and leaves periodic sides
+    /// alone: within a step, whose images follow their sources with the step's
+    /// transforms, a wrap would pull an image a whole period away.
+    pub fn reflect(&self, x: &mut [f64], y: &mut [f64], vx: &mut [f64], vy: &mut [f64]) {
+        self.sides_pass(x, y, vx, vy, false);
+    }
+
+    /// Matter arriving on the axis bounces off it a tenth of its spacing `h` away: a
+    /// particle closer is mirrored about that distance and its velocity towards the axis
+    /// reversed (kinetic energy kept, as at a wall). The face a particle shares with its
+    /// own image on the axis has no area in RZ, so nothing else stops it, and one that
+    /// reaches the axis coincides with its image: its cell degenerates and its hoop rate
+    /// `v_r/r` diverges. (Stopping it there instead, its radial kinetic energy turned
+    /// into heat, boiled a shaped charge's jet: ½ V0² is 10⁷ J/kg at its collapse speed,
+    /// where the real collision turns it into axial flow.)
+    pub fn keep_off_axis(&self, x: &mut [f64], vx: &mut [f64], h: &[f64]) {
+        if self.sides[0] != SideKind::Axis {
+            return;
+        }
+        (x, vx, h).into_par_iter().for_each(|(x, vx, &h)| {
+            let floor = self.min[0] + 0.1 * h;
+            if *x < floor {
+                *x = 2.0 * floor - *x;
+                if *vx < 0.0 {
+                    *vx = -*vx;
+                }
+            }
+        });
+    }
+
+    fn sides_pass(&self, x: &mut [f64], y: &mut [f64], vx: &mut [f64], vy: &mut [f64], wrap: bool) {
         for d in 0..2 {
             let (pos, vel) = if d == 0 { (&mut *x, &mut *vx) } else { (&mut *y, &mut *vy) };
             let (lo, hi) = (self.min[d], self.max[d]);
             for (q, v) in pos.iter_mut().zip(vel.iter_mut()) {
                 match (self.sides[2 * d], self.sides[2 * d + 1]) {
                     (SideKind::Periodic, _) => {
+                        if !wrap {
+                            continue;
+                        }
                         let period = hi - lo;
                         if *q < lo {
                             *q += period;

@@ -6,7 +6,7 @@
 //!   through the parent normal to that direction divides its cell in two, and each half
 //!   takes the mass of its part of the cell (so both start at the parent's density) and
 //!   the parent's velocity and energy: mass, momentum and energy are conserved exactly.
-//!   The halves start a tenth of a spacing apart, about the parent's centre of mass, so
+//!   The halves start a quarter of a spacing apart, about the parent's centre of mass, so
 //!   that their cells together are close to the parent's and the neighbours' cells
 //!   barely change
 //!   (as in moving-mesh codes, e.g. AREPO); the cell-centroid regularisation then moves
@@ -14,7 +14,13 @@
 //! - **Merging** where particles crowd: two particles of the same body closer than
 //!   `merge_fraction` times the smaller spacing, and still approaching, become one at their centre of mass, with
 //!   the summed mass and momentum; the kinetic energy lost in the merge goes into internal
-//!   energy, so total energy is conserved exactly.
+//!   energy, so total energy is conserved exactly. Solid particles are also merged once
+//!   closer than `merge_fraction` of their nominal spacing `h0`, approaching or not: a
+//!   solid is not regularised (its density is not its cell's), and in heavy shear — an
+//!   eroding rod's nose, a crater's floor — its particles line up in rows a twentieth of
+//!   a spacing apart, whose cells are so thin that they set a time step ten times too
+//!   small. No compression a solid meets brings particles that close (it takes 25-fold),
+//!   and a fresh split's halves lie 0.35 h0 apart.
 //! - **Detached points**: a particle with neighbours in at most two of its eight sectors
 //!   (a point that has come off a sharp corner) is merged into its nearest particle.
 //!
@@ -107,7 +113,8 @@ fn stretch_direction(p: &Particles, list: &NeighbourList, i: usize) -> (f64, f64
     (angle.cos(), angle.sin())
 }
 
-/// One pass of merging, removal and splitting. `list` holds the stencils of the step
+/// One pass of merging, removal and splitting. `gas` marks the particles that are a gas;
+/// `list` holds the stencils of the step
 /// just taken (indices ≥ `p.len()` are boundary points and are skipped);
 /// `fraction_behind(i, h_i, ex, ey)` is the part of particle i's cell behind the line
 /// through it normal to `e` ([`crate::cells::fraction_behind`]).
@@ -116,6 +123,7 @@ pub fn maintain(
     list: &NeighbourList,
     rules: &CloudRules,
     counts: &mut CloudCounts,
+    gas: &[bool],
     fraction_behind: impl Fn(usize, f64, f64, f64) -> f64,
 ) {
     let n = p.len();
@@ -142,7 +150,9 @@ pub fn maintain(
         let Some((d, j)) = nearest else { continue };
         // Approaching: the two halves of a fresh split (same velocity) are left alone.
         let approaching = (p.x[j] - p.x[i]) * (p.vx[j] - p.vx[i]) + (p.y[j] - p.y[i]) * (p.vy[j] - p.vy[i]) < 0.0;
-        let crowded = rules.merge_fraction > 0.0 && d < rules.merge_fraction * p.h[i].min(p.h[j]) && approaching;
+        let f = rules.merge_fraction;
+        let crowded =
+            f > 0.0 && ((d < f * p.h[i].min(p.h[j]) && approaching) || (!gas[i] && d < f * p.h0[i].min(p.h0[j])));
         if crowded || detached {
             let q = merged(p.get(j), p.get(i));
             let h0 = (p.h0[i].powi(2) + p.h0[j].powi(2)).sqrt();

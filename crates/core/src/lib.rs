@@ -25,4 +25,4 @@ pub mod timestep;
 pub use geometry::Geometry;
 pub use material::Material;
 pub use particles::Particles;
-pub use simulation::{Checkpoint, Numerics, SimError, Simulation, StepReport};
+pub use simulation::{Checkpoint, FloorRule, Numerics, SimError, Simulation, StepReport};

@@ -76,6 +76,16 @@ impl Material {
         }
     }
 
+    /// The share of its pressure a particle of this material exerts: an explosive's
+    /// burnt fraction (programmed burn), 1 for anything else.
+    pub fn burnt(&self, burn: f64) -> f64 {
+        if self.detonation.is_some() {
+            burn
+        } else {
+            1.0
+        }
+    }
+
     /// Density of the solid between the cracks and the degradation factor F of its
     /// strength (spec §3 (23), (25)–(27)): `(ρ, 1)` without cracks.
     pub fn cracked(&self, rho: f64, crack: f64) -> (f64, f64) {

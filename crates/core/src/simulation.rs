@@ -60,6 +60,23 @@ pub struct Numerics {
     /// Midpoint reconstruction with limited gradients (false: first order).
     pub second_order: bool,
     pub cloud: CloudRules,
+    /// What a gas whose energy falls below its EOS's floor (where its pressure vanishes)
+    /// does: stop the run with a diagnosis, or be lifted back to the floor, the energy
+    /// added counted in [`Simulation::floor_energy`] (the time step's energy limit is then
+    /// off: the floor does its work).
+    pub gas_energy_floor: FloorRule,
+}
+
+/// See [`Numerics::gas_energy_floor`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FloorRule {
+    #[default]
+    Stop,
+    /// Detonation products spreading into vacuum past a metal edge (a shaped charge's
+    /// liner rim, an expanding case) cool faster than their isentrope at the corner
+    /// and would stop the run; the lifted energy is reported beside the totals.
+    Clamp,
 }
 
 impl Default for Numerics {
@@ -76,6 +93,7 @@ impl Default for Numerics {
             viscosity_quadratic: 1.0,
             second_order: true,
             cloud: CloudRules::default(),
+            gas_energy_floor: FloorRule::Stop,
         }
     }
 }
@@ -178,6 +196,8 @@ pub struct Checkpoint {
     pub step: u64,
     pub last_dt: Option<Choice>,
     pub cloud_counts: CloudCounts,
+    #[serde(default)]
+    pub floor_energy: f64,
 }
 
 /// Scratch space reused from step to step (no allocation per particle per step).
@@ -214,6 +234,9 @@ pub struct Simulation {
     pub step: u64,
     pub last_dt: Option<Choice>,
     pub cloud_counts: CloudCounts,
+    /// Energy added by lifting gases to their energy floor (J, since the start; see
+    /// [`Numerics::gas_energy_floor`]).
+    pub floor_energy: f64,
     /// Stencils that needed widening or the pseudo-inverse in the last step.
     pub degenerate_stencils: usize,
     work: Workspace,
@@ -240,6 +263,7 @@ impl Simulation {
             step: 0,
             last_dt: None,
             cloud_counts: CloudCounts::default(),
+            floor_energy: 0.0,
             degenerate_stencils: 0,
             work: Workspace::default(),
         };
@@ -272,6 +296,7 @@ impl Simulation {
             step: self.step,
             last_dt: self.last_dt,
             cloud_counts: self.cloud_counts,
+            floor_energy: self.floor_energy,
         }
     }
 
@@ -287,6 +312,7 @@ impl Simulation {
             step: c.step,
             last_dt: c.last_dt,
             cloud_counts: c.cloud_counts,
+            floor_energy: c.floor_energy,
             degenerate_stencils: 0,
             work: Workspace::default(),
         }
@@ -304,11 +330,9 @@ impl Simulation {
             .zip(&p.burn)
             .for_each(|((p, c, shear, temperature, &rho, &e, &eps_p, &crack, &m), &burn)| {
                 let mat = &mats[m as usize];
-                let burnt = if mat.detonation.is_some() { burn } else { 1.0 };
                 // The EOS and the strength read the solid between the cracks.
                 let (rho_s, f) = mat.cracked(rho, crack);
-                // An explosive's products push in proportion to the burnt fraction.
-                *p = burnt * mat.eos.pressure(rho_s, e);
+                *p = mat.burnt(burn) * mat.eos.pressure(rho_s, e);
                 *temperature = mat.temperature(e);
                 let cb = mat.eos.sound_speed(rho_s, e);
                 *shear = if mat.strength.is_none() {
@@ -422,12 +446,19 @@ impl Simulation {
         };
         let until = t_stop - self.time;
         let p = &self.particles;
-        let side = timestep::side_limit(&self.domain, &p.x, &p.y, &p.vx, &p.vy);
+        let side = timestep::side_limit(&self.domain, &p.x, &p.y, &p.vx, &p.vy, &p.h);
         let mats = &self.materials;
         self.work.headroom.clear();
-        self.work
-            .headroom
-            .extend((0..p.len()).map(|i| p.e[i] - mats[p.material[i] as usize].eos.energy_floor(p.rho[i])));
+        // Lifted to its floor, a gas has no headroom left and would stop the clock: the
+        // floor itself stands in for the energy limit then.
+        let clamp = self.numerics.gas_energy_floor == FloorRule::Clamp;
+        self.work.headroom.extend((0..p.len()).map(|i| {
+            if clamp {
+                f64::INFINITY
+            } else {
+                p.e[i] - mats[p.material[i] as usize].eos.energy_floor(p.rho[i])
+            }
+        }));
         let choice = timestep::choose(
             &self.particles.h,
             &self.particles.c,
@@ -446,6 +477,9 @@ impl Simulation {
         advance(&mut self.particles, &self.work.saved, &self.work.saved, &[&self.work.rates0], &self.work.gas, dt);
         relax_stress(&mut self.particles, &self.work.saved, &self.materials, dt);
         grow_cracks(&mut self.particles, &self.work.saved, &self.materials, dt);
+        // A particle at the axis or a wall may step across it (see `timestep`).
+        let p = &mut self.particles;
+        self.domain.reflect(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
         self.evaluate(true, self.time + dt);
         // Corrector: Heun's mean of the two rates, from the saved start.
         let predicted = std::mem::take(&mut self.particles);
@@ -463,11 +497,17 @@ impl Simulation {
         self.work.saved = predicted;
         regularise(&mut self.particles, &self.work.cells, &self.work.gas);
 
-        // Cells before the sides are enforced: the images still follow their sources
-        // with this step's transforms (a particle wrapped across a periodic side would
-        // pull its image a whole period away).
+        // Cells before the periodic sides are enforced: the images still follow their
+        // sources with this step's transforms (a particle wrapped across a periodic side
+        // would pull its image a whole period away). Mirrors are safe to apply first.
+        let p = &mut self.particles;
+        self.domain.reflect(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
+        self.domain.keep_off_axis(&mut p.x, &mut p.vx, &p.h);
         self.update_cells();
         burn(&mut self.particles, &self.materials, self.time + dt);
+        if self.numerics.gas_energy_floor == FloorRule::Clamp {
+            self.lift_to_floor();
+        }
         self.update_eos();
         let p = &mut self.particles;
         self.domain.enforce(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
@@ -479,7 +519,7 @@ impl Simulation {
         let (w, rz) = (&self.work, self.geometry.is_axisymmetric());
         let pts = CutPoints { x: &w.cut_x, y: &w.cut_y, solid: w.points.len() };
         let behind = |i, h, ex, ey| cells::fraction_behind(i, &w.list, pts, h, rz, (ex, ey));
-        cloud::maintain(&mut self.particles, &w.list, &self.numerics.cloud, &mut self.cloud_counts, behind);
+        cloud::maintain(&mut self.particles, &w.list, &self.numerics.cloud, &mut self.cloud_counts, &w.gas, behind);
         if self.particles.len() != before {
             // A particle split beside a wall or the axis may have put a half across it.
             let p = &mut self.particles;
@@ -545,6 +585,21 @@ impl Simulation {
             value,
             limit: choice.limit.name(),
         })
+    }
+
+    /// Lifts every gas below its energy floor back to it, in index order (so the sum is
+    /// the same at any thread count), and counts the energy added.
+    fn lift_to_floor(&mut self) {
+        let p = &mut self.particles;
+        for i in 0..p.len() {
+            if self.work.gas[i] {
+                let floor = self.materials[p.material[i] as usize].eos.energy_floor(p.rho[i]);
+                if p.e[i] < floor {
+                    self.floor_energy += p.mass[i] * (floor - p.e[i]);
+                    p.e[i] = floor;
+                }
+            }
+        }
     }
 
     /// The lowest energy particle i's EOS allows at its density (J/kg): a gas's where

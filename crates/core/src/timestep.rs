@@ -9,8 +9,12 @@
 //!   EOS (where its pressure vanishes: 0 for an ideal gas) in one step (cold gas at a
 //!   hot interface or in a strong expansion would otherwise overshoot below it; a
 //!   solid's energy is measured from its reference state and may pass through zero);
-//! - sides: `Δt ≤ ½ d_i / w_n`, no particle runs more than half way to a wall or the
-//!   axis in one step (`d_i` its distance to the side, `w_n` its speed towards it);
+//! - sides: `Δt ≤ ½ max(d_i, h_i/10) / w_n`, no particle runs more than half way to a
+//!   wall or the axis in one step (`d_i` its distance to the side, `w_n` its speed
+//!   towards it), unless it is already within a tenth of its spacing `h_i`: matter
+//!   converging on the axis (a shaped charge's liner, a pinch) reaches it, and a limit
+//!   on the distance alone would halve the step without end; such a particle may step
+//!   across by at most h_i/20 and is mirrored back (`Domain::enforce`);
 //! - growth: `Δt ≤ g Δt_prev`, so that the step rises smoothly after a collapse;
 //! - the next stop (an output time or the end time), which the step lands on exactly.
 //! Strength, magnetic and diffusion limits join this list with their physics.
@@ -58,19 +62,21 @@ pub struct Controls {
     pub growth: f64,
 }
 
-/// The smallest `½ d_i / w_n` over particles moving towards a wall or the axis.
-pub fn side_limit(domain: &Domain, x: &[f64], y: &[f64], vx: &[f64], vy: &[f64]) -> Option<(f64, usize)> {
+/// The smallest `½ max(d_i, h_i/10) / w_n` over particles moving towards a wall or the
+/// axis.
+pub fn side_limit(domain: &Domain, x: &[f64], y: &[f64], vx: &[f64], vy: &[f64], h: &[f64]) -> Option<(f64, usize)> {
     let mirror = |k: usize| matches!(domain.sides[k], SideKind::Wall | SideKind::Axis);
     (0..x.len())
         .into_par_iter()
         .map(|i| {
             let mut dt = f64::INFINITY;
             for (d, (q, v)) in [(x[i], vx[i]), (y[i], vy[i])].into_iter().enumerate() {
+                let floor = 0.1 * h[i];
                 if mirror(2 * d) && v < 0.0 {
-                    dt = dt.min(0.5 * (q - domain.min[d]) / -v);
+                    dt = dt.min(0.5 * (q - domain.min[d]).max(floor) / -v);
                 }
                 if mirror(2 * d + 1) && v > 0.0 {
-                    dt = dt.min(0.5 * (domain.max[d] - q) / v);
+                    dt = dt.min(0.5 * (domain.max[d] - q).max(floor) / v);
                 }
             }
             (dt, i)
