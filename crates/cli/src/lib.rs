@@ -4,6 +4,7 @@
 pub mod bench;
 pub mod frames;
 pub mod materials;
+pub mod ordnance;
 pub mod replot;
 pub mod run;
 pub mod verification;

@@ -16,10 +16,16 @@ pub fn run_text(text: &str, name: &str) -> Result<(Simulation, f64)> {
     let scenario = Scenario::parse(text, name).map_err(|e| anyhow!("{e}"))?;
     let end = scenario.run.end_time;
     let mut sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
-    while sim.time < end {
-        sim.step(end).map_err(|e| anyhow!("{name}: {e}"))?;
-    }
+    run_steps(&mut sim, end).map_err(|e| anyhow!("{name}: {e}"))?;
     Ok((sim, end))
+}
+
+/// Steps a simulation until it reaches `t` (s), landing on it exactly.
+pub fn run_steps(sim: &mut Simulation, t: f64) -> Result<()> {
+    while sim.time < t {
+        sim.step(t).map_err(|e| anyhow!("t = {:.4e} s: {e}", sim.time))?;
+    }
+    Ok(())
 }
 
 /// Radial profile: (radius, value, weight = particle volume share) of every particle.

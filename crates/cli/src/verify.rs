@@ -3,6 +3,7 @@
 //! errors, convergence factors and targets, and profile plots against the exact
 //! solutions.
 
+use crate::ordnance;
 use crate::verification::{self, BlastResult};
 use anyhow::{anyhow, Result};
 use hefp_exact::riemann::{Primitive, RiemannSolution};
@@ -13,7 +14,7 @@ use std::path::Path;
 fn plot(dir: &Path, name: &str, title: &str, x: &str, sim: &[(f64, f64)], exact: &[(f64, f64)]) -> Result<()> {
     let (sx, sy): (Vec<f64>, Vec<f64>) = sim.iter().copied().unzip();
     let (ex, ey): (Vec<f64>, Vec<f64>) = exact.iter().copied().unzip();
-    lineplot::render_lines(
+    chart(
         &dir.join(name),
         title,
         x,
@@ -22,9 +23,12 @@ fn plot(dir: &Path, name: &str, title: &str, x: &str, sim: &[(f64, f64)], exact:
             lineplot::Series { label: "exact", x: &ex, y: &ey, style: lineplot::SeriesStyle::Line },
             lineplot::Series { label: "hefp", x: &sx, y: &sy, style: lineplot::SeriesStyle::Points },
         ],
-        false,
     )
-    .map_err(|e| anyhow!("{e}"))
+}
+
+/// A line plot of the report (linear axes).
+fn chart(path: &Path, title: &str, x: &str, y: &str, series: &[lineplot::Series]) -> Result<()> {
+    lineplot::render_lines(path, title, x, y, series, false).map_err(|e| anyhow!("{e}"))
 }
 
 fn pass(ok: bool) -> &'static str {
@@ -285,6 +289,12 @@ pub fn run(out: &Path, quick: bool) -> Result<()> {
     atomic::write(&out.join("report.md"), md.as_bytes())?;
     sandwich(&mut md)?;
     atomic::write(&out.join("report.md"), md.as_bytes())?;
+    long_rod(&mut md, out, scale)?;
+    atomic::write(&out.join("report.md"), md.as_bytes())?;
+    shaped_charge(&mut md, out)?;
+    atomic::write(&out.join("report.md"), md.as_bytes())?;
+    efp(&mut md, out)?;
+    atomic::write(&out.join("report.md"), md.as_bytes())?;
     print!("{md}");
     eprintln!("report written to {}", out.join("report.md").display());
     Ok(())
@@ -316,15 +326,13 @@ fn spall(md: &mut String, out: &Path, scale: usize) -> Result<()> {
             )?;
             if m.name == "copper" && n == 20 / scale {
                 let (t, u): (Vec<f64>, Vec<f64>) = r.record.iter().map(|&(t, u)| (1e6 * t, u)).unzip();
-                lineplot::render_lines(
+                chart(
                     &out.join("spall_copper_free_surface.png"),
                     "Spall, copper at 300 m/s: rear free-surface velocity",
                     "t [µs]",
                     "u_fs [m/s]",
                     &[lineplot::Series { label: "hefp", x: &t, y: &u, style: lineplot::SeriesStyle::Line }],
-                    false,
-                )
-                .map_err(|e| anyhow!("{e}"))?;
+                )?;
             }
         }
     }
@@ -372,7 +380,7 @@ fn detonation(md: &mut String, out: &Path) -> Result<()> {
                     })
                     .unzip();
                 let (sx, sy): (Vec<f64>, Vec<f64>) = r.profile.iter().map(|&(x, p)| (1e3 * x, 1e-9 * p)).unzip();
-                lineplot::render_lines(
+                chart(
                     &out.join("detonation_taylor_wave.png"),
                     "Planar detonation, γ = 3 products, t = 4 µs, 800 per 50 mm",
                     "x [mm]",
@@ -381,9 +389,7 @@ fn detonation(md: &mut String, out: &Path) -> Result<()> {
                         lineplot::Series { label: "exact", x: &ex, y: &ey, style: lineplot::SeriesStyle::Line },
                         lineplot::Series { label: "hefp", x: &sx, y: &sy, style: lineplot::SeriesStyle::Points },
                     ],
-                    false,
-                )
-                .map_err(|e| anyhow!("{e}"))?;
+                )?;
             }
         }
     }
@@ -414,7 +420,7 @@ fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
         if explosive == "tnt" {
             let (t, u): (Vec<f64>, Vec<f64>) = r.record.iter().map(|q| (q.1, q.2)).unzip();
             let g = vec![r.gurney; t.len()];
-            lineplot::render_lines(
+            chart(
                 &out.join("cylinder_test_tnt.png"),
                 "Cylinder test, TNT in copper: wall velocity at z = 100 mm",
                 "R/R0",
@@ -423,9 +429,7 @@ fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
                     lineplot::Series { label: "hefp", x: &t, y: &u, style: lineplot::SeriesStyle::Points },
                     lineplot::Series { label: "Gurney", x: &t, y: &g, style: lineplot::SeriesStyle::Line },
                 ],
-                false,
-            )
-            .map_err(|e| anyhow!("{e}"))?;
+            )?;
         }
     }
     writeln!(
@@ -563,5 +567,127 @@ fn taylor(md: &mut String, out: &Path, scale: usize) -> Result<()> {
         let r = verification::taylor(verification::TAYLOR_BENCHMARK, "0.0004", 0.0032, 8)?;
         writeln!(md, "| 8 | {:.2} | {:.2} | {:.1} |\n", 1e3 * r.final_length, 1e3 * r.foot_radius, r.residual_speed)?;
     }
+    Ok(())
+}
+
+/// The gallery's long rod against Tate–Alekseevskii.
+fn long_rod(md: &mut String, out: &Path, scale: usize) -> Result<()> {
+    let spacing = 0.0005 * scale as f64;
+    let r = ordnance::long_rod(ordnance::LONG_ROD, "0.0005", spacing)?;
+    writeln!(md, "## Long rod: tungsten, L/D = 10 (60 × 6 mm), at 1.5 km/s into 4340 steel (`scenarios/gallery/long_rod.toml`, {:.1} mm spacing)\n\nCrater depth: the plate's face less the lowest rod particle. Tate–Alekseevskii with the run's own materials: rod strength Y_p = {:.2} GPa (tungsten's Y_max), target resistance R_t = {:.2} GPa (Tate's formula from 4340's Y_max and Young's modulus). {} particles at the end, {} steps, energy drift {:.1e}.\n\n| time after impact, µs | depth, mm | Tate–Alekseevskii, mm | difference | rod length, mm | rod's rear speed, m/s |\n|---:|---:|---:|---:|---:|---:|",
+        1e3 * spacing, 1e-9 * r.rod_strength, 1e-9 * r.target_resistance, r.particles, r.steps, r.energy_drift)?;
+    for &(t, d, l, v) in r.history.iter().filter(|h| (1e6 * h.0).round() as i64 % 10 == 0) {
+        let m = ordnance::model_depth(&r.model, t);
+        writeln!(
+            md,
+            "| {:.0} | {:.1} | {:.1} | {:+.1} % | {:.1} | {v:.0} |",
+            1e6 * t,
+            1e3 * d,
+            1e3 * m,
+            100.0 * (d / m - 1.0),
+            1e3 * l
+        )?;
+    }
+    let (t, d): (Vec<f64>, Vec<f64>) = r.history.iter().map(|h| (1e6 * h.0, 1e3 * h.1)).unzip();
+    let (mt, mp): (Vec<f64>, Vec<f64>) = r.model.iter().map(|s| (1e6 * s.time, 1e3 * s.depth)).unzip();
+    chart(
+        &out.join("long_rod.png"),
+        "Long rod, W L/D 10 at 1.5 km/s into 4340 steel: crater depth",
+        "time after impact [µs]",
+        "depth [mm]",
+        &[
+            lineplot::Series { label: "hefp", x: &t, y: &d, style: lineplot::SeriesStyle::Points },
+            lineplot::Series { label: "Tate–Alekseevskii", x: &mt, y: &mp, style: lineplot::SeriesStyle::Line },
+        ],
+    )?;
+    let (depth, model) = r.final_depths();
+    writeln!(md, "\n![long rod](long_rod.png)\n\nFinal depth {:.1} mm against Tate–Alekseevskii's {:.1} mm ({:+.1} %); the model is a comparison, not a target.\n", 1e3 * depth, 1e3 * model, 100.0 * (depth / model - 1.0))?;
+    Ok(())
+}
+
+/// The gallery's shaped charge: tip velocity, PER from the simulated collapse, and
+/// penetration against the hydrodynamic theory.
+fn shaped_charge(md: &mut String, out: &Path) -> Result<()> {
+    let r = ordnance::shaped_charge(ordnance::SHAPED_CHARGE)?;
+    writeln!(md, "## Shaped charge: 81 mm-class, Comp B, 42° copper cone, aluminium case, 4340 steel plate at one charge diameter (`scenarios/gallery/shaped_charge.toml`)\n\n{} particles at the end ({} inserted), {} steps; energy drift {:.1e}, of which the gas floor added {:.1e} of the initial energy.\n",
+        r.particles, r.inserted, r.steps, r.energy_drift, r.floor_fraction)?;
+    match r.impact {
+        Some((t, v, l)) => writeln!(md, "Jet tip when it strikes the plate ({:.1} µs): **{v:.0} m/s**; jet (liner faster than 2 km/s) {:.0} mm long then.", 1e6 * t, 1e3 * l)?,
+        None => writeln!(md, "The jet has not reached the plate by the end of the run.")?,
+    }
+    writeln!(md, "Fastest liner particle over the run: **{:.0} m/s** (measured for the BRL 81 mm charge with Comp B: 7700–8300 m/s).\n\nPER at each station of the cone, from the simulated collapse velocity V0 and deflection δ (read as each particle passes three quarters of its initial radius: accelerated, not yet turned by the collision), in its steady form β = α + 2δ (α = {:.1}°):\n\n| station (apex 0, base 1) | V0, m/s | δ, ° | PER jet, m/s | PER slug, m/s | fastest simulated at impact, m/s |\n|---:|---:|---:|---:|---:|---:|",
+        r.fastest_jet, r.half_angle.to_degrees())?;
+    for s in &r.stations {
+        writeln!(
+            md,
+            "| {:.2} | {:.0} | {:.1} | {:.0} | {:.0} | {:.0} |",
+            s.position,
+            s.collapse_velocity,
+            s.deflection.to_degrees(),
+            s.per_jet,
+            s.per_slug,
+            s.fastest
+        )?;
+    }
+    let per_tip = r.stations.iter().map(|s| s.per_jet).fold(f64::MIN, f64::max);
+    writeln!(md, "\nPER's fastest jet {per_tip:.0} m/s against the simulated {:.0} m/s ({:+.1} %).\n\n| time, µs | tip height, mm | tip speed, m/s | fastest, m/s | jet length, mm | depth, mm | ℓ √(ρ_jet/ρ_t), mm |\n|---:|---:|---:|---:|---:|---:|---:|",
+        r.fastest_jet, 100.0 * (r.fastest_jet / per_tip - 1.0))?;
+    for h in r.history.iter().filter(|h| (2e6 * h.0).round() as i64 % 4 == 0) {
+        writeln!(
+            md,
+            "| {:.0} | {:.1} | {:.0} | {:.0} | {:.1} | {:.1} | {:.1} |",
+            1e6 * h.0,
+            1e3 * h.1,
+            h.2,
+            h.6,
+            1e3 * h.3,
+            1e3 * h.4,
+            1e3 * h.5
+        )?;
+    }
+    if let Some((ta, ..)) = r.impact {
+        let after: Vec<_> = r.history.iter().filter(|h| h.0 >= ta).collect();
+        let t: Vec<f64> = after.iter().map(|h| 1e6 * h.0).collect();
+        let depth: Vec<f64> = after.iter().map(|h| 1e3 * h.4).collect();
+        let hydro: Vec<f64> = after.iter().map(|h| 1e3 * h.5).collect();
+        chart(
+            &out.join("shaped_charge_penetration.png"),
+            "Shaped charge: depth into the steel plate",
+            "time [µs]",
+            "depth [mm]",
+            &[
+                lineplot::Series { label: "hefp", x: &t, y: &depth, style: lineplot::SeriesStyle::Points },
+                lineplot::Series {
+                    label: "hydrodynamic, jet consumed",
+                    x: &t,
+                    y: &hydro,
+                    style: lineplot::SeriesStyle::Line,
+                },
+            ],
+        )?;
+        writeln!(md, "\n![penetration](shaped_charge_penetration.png)")?;
+    }
+    writeln!(md, "\nTarget: the tip within 7700–8300 m/s: {}\n", pass((7700.0..=8300.0).contains(&r.fastest_jet)))?;
+    Ok(())
+}
+
+/// The gallery's EFP: speed and L/D through the forming.
+fn efp(md: &mut String, out: &Path) -> Result<()> {
+    let r = ordnance::efp(ordnance::EFP)?;
+    writeln!(md, "## Explosively formed projectile: 80 mm Octol charge, 3 mm copper dish (`scenarios/gallery/efp.toml`)\n\n{} particles at the end, {} steps; energy drift {:.1e}, of which the gas floor added {:.1e} of the initial energy. Speed: the liner's mass-mean axial speed; length and diameter between the 2 % and 98 % mass quantiles.\n\n| time, µs | speed, m/s | length, mm | diameter, mm | L/D |\n|---:|---:|---:|---:|---:|",
+        r.particles, r.steps, r.energy_drift, r.floor_fraction)?;
+    for &(t, v, l, d) in &r.history {
+        writeln!(md, "| {:.0} | {v:.0} | {:.1} | {:.1} | {:.2} |", 1e6 * t, 1e3 * l, 1e3 * d, l / d)?;
+    }
+    let (t, v): (Vec<f64>, Vec<f64>) = r.history.iter().map(|h| (1e6 * h.0, h.1)).unzip();
+    chart(
+        &out.join("efp_speed.png"),
+        "EFP: the liner's mean speed",
+        "time [µs]",
+        "speed [m/s]",
+        &[lineplot::Series { label: "hefp", x: &t, y: &v, style: lineplot::SeriesStyle::Points }],
+    )?;
+    let &(_, v, l, d) = r.history.last().ok_or_else(|| anyhow!("no EFP sample"))?;
+    writeln!(md, "\n![EFP speed](efp_speed.png)\n\nAt the end: {v:.0} m/s, L/D {:.2}. Range for copper under Octol or LX-14 (shared/data/experiments.md, ranges only): 1700–2500 m/s: {}\n", l / d, pass((1700.0..=2500.0).contains(&v)))?;
     Ok(())
 }

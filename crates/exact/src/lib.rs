@@ -6,6 +6,7 @@
 //! * [`riemann`]: exact Riemann solver for the ideal gas (Toro, ch. 4), used for shock tubes;
 //! * [`sedov`]: Sedov–Taylor point blast, planar / cylindrical / spherical (Kamm & Timmes 2007);
 //! * [`noh`]: Noh's implosion problem, planar / cylindrical / spherical (Noh 1987);
+//! * [`penetration`]: Tate–Alekseevskii eroding-rod penetration and the hydrodynamic jet depth;
 //! * [`vacuum`]: expansion of a gas at rest into vacuum (the centred rarefaction);
 //! * [`error`]: L1 error norms of particle data against an exact profile.
 //!
@@ -13,6 +14,7 @@
 
 pub mod error;
 pub mod noh;
+pub mod penetration;
 pub mod riemann;
 pub mod sedov;
 pub mod vacuum;

@@ -403,7 +403,11 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
             *ay = fy / m;
             *de = work / m;
             *de_total = flux / m;
-            *div = dvol / cells.volume[i];
+            // Relative to the volume the density is m/V of: a gas's cell, but a solid's
+            // own volume, which for a particle flying almost alone is far smaller than
+            // the cell its vacuum points draw (a jet's stray particle went to ρ < 0
+            // within the volume limit of its cell).
+            *div = dvol * pts.rho[i] / m;
             *dvolume = dvol + released;
             *approach = wmax;
             *ds = if set.shear[i] > 0.0 {
