@@ -33,7 +33,8 @@ use hefp_core::strength::Strength;
 use hefp_core::{Material, Simulation};
 use hefp_exact::penetration::{tate_resistance, ErodingRod, PenetrationState};
 use hefp_scenario::{Scenario, Shape};
-use std::collections::HashMap;
+// Ordered maps: the station means are summed in particle-id order, the same every run.
+use std::collections::BTreeMap;
 
 /// The gallery's long rod.
 pub const LONG_ROD: &str = include_str!("../../../scenarios/gallery/long_rod.toml");
@@ -185,6 +186,7 @@ pub struct Station {
 pub struct ShapedChargeResult {
     /// Liner half-angle α (rad).
     pub half_angle: f64,
+    /// The stations whose particles have collapsed by the end.
     pub stations: Vec<Station>,
     /// (time (s), tip's height (m), tip's speed (m/s), length of the jet — the liner
     /// faster than 2 km/s — (m), depth into the plate (m), hydrodynamic depth of the
@@ -229,18 +231,18 @@ pub fn shaped_charge(text: &str) -> Result<ShapedChargeResult> {
     };
     let ratio = (density(liner)? / density(plate)?).sqrt();
     let p = &sim.particles;
-    let initial: HashMap<u64, (f64, f64)> = of(&sim, liner)
+    let initial: BTreeMap<u64, (f64, f64)> = of(&sim, liner)
         .map(|i| (p.id[i], (p.x[i], ((p.x[i] - apex[0]) * t[0] + (p.y[i] - apex[1]) * t[1]) / slant)))
         .collect();
     let outer = 2.0 / 3.0 * of(&sim, plate).map(|i| p.x[i]).fold(f64::MIN, f64::max);
     let face = |sim: &Simulation| far_face(sim, plate, outer);
     let e0 = Totals::of(&sim.particles).energy();
-    let mut collapse: HashMap<u64, (f64, f64)> = Default::default();
+    let mut collapse: BTreeMap<u64, (f64, f64)> = Default::default();
     let mut history = Vec::new();
     // After impact: the jet by speed at impact (id, height, speed), and the consumed length.
     let mut jet: Vec<(u64, f64, f64)> = Vec::new();
     let (mut impact, mut consumed, mut counted) = (None::<(f64, f64, f64)>, 0.0, 0usize);
-    let mut fastest = vec![0.0f64; 10];
+    let mut fastest = [0.0f64; 10];
     let mut next = 0.5e-6;
     while next <= end + 1e-12 {
         run_steps(&mut sim, next.min(end))?;
@@ -276,8 +278,8 @@ pub fn shaped_charge(text: &str) -> Result<ShapedChargeResult> {
         }
         let mut hydro = 0.0;
         if let Some((ta, ..)) = impact {
-            let speed: HashMap<u64, f64> = of(&sim, liner).map(|i| (p.id[i], -p.vy[i])).collect();
-            let n = jet.iter().filter(|j| speed.get(&j.0).map_or(true, |&v| v < 0.5 * j.2)).count();
+            let speed: BTreeMap<u64, f64> = of(&sim, liner).map(|i| (p.id[i], -p.vy[i])).collect();
+            let n = jet.iter().filter(|j| speed.get(&j.0).is_none_or(|&v| v < 0.5 * j.2)).count();
             let free = |k: usize| jet.get(k.saturating_sub(1)).map_or(0.0, |j| j.1 - j.2 * (sim.time - ta));
             if n > counted {
                 consumed += free(n) - free(counted);
@@ -291,23 +293,26 @@ pub fn shaped_charge(text: &str) -> Result<ShapedChargeResult> {
         next += 0.5e-6;
     }
     let stations = (0..10)
-        .map(|k| {
+        .filter_map(|k| {
             let of_station: Vec<(f64, f64)> = collapse
                 .iter()
-                .filter(|(id, _)| initial.get(id).map_or(false, |&(_, s)| ((s * 10.0) as usize).min(9) == k))
+                .filter(|(id, _)| initial.get(id).is_some_and(|&(_, s)| ((s * 10.0) as usize).min(9) == k))
                 .map(|(_, &c)| c)
                 .collect();
-            let n = of_station.len().max(1) as f64;
+            if of_station.is_empty() {
+                return None;
+            }
+            let n = of_station.len() as f64;
             let v0 = of_station.iter().map(|c| c.0).sum::<f64>() / n;
             let delta = of_station.iter().map(|c| c.1).sum::<f64>() / n;
-            Station {
+            Some(Station {
                 position: (k as f64 + 0.5) / 10.0,
                 collapse_velocity: v0,
                 deflection: delta,
                 per_jet: v0 * (0.5 * alpha).cos() / (0.5 * alpha + delta).sin(),
                 per_slug: v0 * (0.5 * alpha).sin() / (0.5 * alpha + delta).cos(),
                 fastest: fastest[k],
-            }
+            })
         })
         .collect();
     Ok(ShapedChargeResult {

@@ -157,7 +157,7 @@ impl ErodingRod {
             s = n;
             t += h;
         }
-        if out.last().map_or(true, |l| l.time < t) {
+        if out.last().is_none_or(|l| l.time < t) {
             record(t, s, &mut out);
         }
         Ok(out)
