@@ -1,37 +1,77 @@
-//! `hefp bench`: particle-steps per second on the spherical Sedov problem (RZ), at
-//! several particle counts and on 1 and 2 threads. Not a timed test: a measurement to
-//! record in `docs/performance.md`.
+//! `hefp bench`: particle-steps per second at several particle counts and thread
+//! counts, with the time per particle-step of each phase of the step
+//! ([`hefp_core::simulation::PhaseTimes`]). Problems: the spherical Sedov blast (gas
+//! dynamics, RZ) and the copper Taylor anvil (solids, RZ) at a finer lattice. Not a
+//! timed test: a measurement to record in `docs/performance.md`.
 
 use crate::verification;
-use anyhow::{anyhow, Result};
+use anyhow::{anyhow, bail, Result};
+use hefp_core::simulation::{PhaseTimes, Simulation};
 use hefp_scenario::Scenario;
 use std::time::Instant;
 
-pub fn run(sizes: &[usize], steps: u64) -> Result<()> {
-    let max_threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    println!("| particles | threads | steps | wall s | particle-steps/s |");
-    println!("|---:|---:|---:|---:|---:|");
-    for &n in sizes {
-        let across = ((n as f64).sqrt() / 1.2).round().max(10.0) as usize;
-        let text = verification::sedov_text(true, across, false)?;
-        for threads in [1, 2].into_iter().filter(|&t| t <= max_threads.max(2)) {
-            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
-            let (count, wall) = pool.install(|| -> Result<(usize, f64)> {
-                let mut sim = Scenario::parse(&text, "sedov.toml")
-                    .map_err(|e| anyhow!("{e}"))?
-                    .build()
-                    .map_err(|e| anyhow!("{e}"))?;
-                for _ in 0..2 {
-                    sim.step(1.0).map_err(|e| anyhow!("{e}"))?;
-                }
-                let t0 = Instant::now();
-                for _ in 0..steps {
-                    sim.step(1.0).map_err(|e| anyhow!("{e}"))?;
-                }
-                Ok((sim.particles.len(), t0.elapsed().as_secs_f64()))
-            })?;
-            println!("| {count} | {threads} | {steps} | {wall:.3} | {:.3e} |", count as f64 * steps as f64 / wall);
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Problem {
+    Sedov,
+    Taylor,
+}
+
+/// The gallery's Taylor anvil with its lattice refined to about `n` particles.
+fn taylor_text(n: usize) -> Result<String> {
+    let old = "spacing = 0.0003175";
+    let text = verification::TAYLOR_ANVIL;
+    if !text.contains(old) {
+        bail!("the Taylor anvil scenario no longer has `{old}`");
+    }
+    let spacing = (0.00381 * 0.0254 / n as f64).sqrt();
+    Ok(text.replace(old, &format!("spacing = {spacing:e}")))
+}
+
+fn build(problem: Problem, n: usize) -> Result<Simulation> {
+    let text = match problem {
+        Problem::Sedov => verification::sedov_text(true, ((n as f64).sqrt() / 1.2).round().max(10.0) as usize, false)?,
+        Problem::Taylor => taylor_text(n)?,
+    };
+    Scenario::parse(&text, "bench.toml").map_err(|e| anyhow!("{e}"))?.build().map_err(|e| anyhow!("{e}"))
+}
+
+pub fn run(problems: &[Problem], sizes: &[usize], threads: &[usize], steps: u64) -> Result<()> {
+    let mut profiles = Vec::new();
+    println!("| problem | particles | threads | steps | wall s | particle-steps/s |");
+    println!("|---|---:|---:|---:|---:|---:|");
+    for &problem in problems {
+        for &n in sizes {
+            for &t in threads {
+                let pool = rayon::ThreadPoolBuilder::new().num_threads(t).build()?;
+                let (count, wall, times) = pool.install(|| -> Result<(usize, f64, PhaseTimes)> {
+                    let mut sim = build(problem, n)?;
+                    for _ in 0..2 {
+                        sim.step(1.0).map_err(|e| anyhow!("{e}"))?;
+                    }
+                    sim.times = PhaseTimes::default();
+                    let t0 = Instant::now();
+                    for _ in 0..steps {
+                        sim.step(1.0).map_err(|e| anyhow!("{e}"))?;
+                    }
+                    Ok((sim.particles.len(), t0.elapsed().as_secs_f64(), sim.times))
+                })?;
+                let rate = count as f64 * steps as f64 / wall;
+                println!("| {problem:?} | {count} | {t} | {steps} | {wall:.3} | {rate:.3e} |");
+                profiles.push((problem, count, t, steps, times));
+            }
         }
+    }
+    println!();
+    println!("Time per particle-step by phase (ns):");
+    println!();
+    println!(
+        "| problem | particles | threads | neighbours | cells | eos | gradients | rates | integrate | upkeep | total |"
+    );
+    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    for (problem, count, threads, steps, t) in profiles {
+        let ns = |s: f64| format!("{:.0}", 1e9 * s / (count as f64 * steps as f64));
+        let cols = [t.neighbours, t.cells, t.eos, t.gradients, t.rates, t.integrate, t.upkeep, t.total()];
+        println!("| {problem:?} | {count} | {threads} | {} |", cols.map(ns).join(" | "));
     }
     Ok(())
 }

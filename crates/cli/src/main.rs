@@ -75,6 +75,13 @@ enum Command {
         /// Steps per measurement.
         #[arg(long, default_value_t = 20)]
         steps: u64,
+        /// Problems to measure: `sedov` (gas dynamics, spherical in RZ) and `taylor`
+        /// (solids: the copper Taylor anvil, RZ).
+        #[arg(long, value_delimiter = ',', default_value = "sedov,taylor")]
+        problems: Vec<hefp::bench::Problem>,
+        /// Thread counts to measure.
+        #[arg(long, value_delimiter = ',', default_value = "1,2")]
+        threads: Vec<usize>,
     },
 }
 
@@ -98,7 +105,9 @@ fn main() {
         Some(Command::Run { file, out, restart: None }) => run_scenario(file.as_deref(), &out, verbosity),
         Some(Command::Check { file }) => check(&file),
         Some(Command::Verify { out, quick }) => hefp::verify::run(&out, quick),
-        Some(Command::Bench { sizes, steps }) => hefp::bench::run(&sizes, steps),
+        Some(Command::Bench { sizes, steps, problems, threads }) => {
+            hefp::bench::run(&problems, &sizes, &threads, steps)
+        }
         Some(Command::Materials { name }) => hefp::materials::run(name.as_deref()),
         Some(Command::Plot { run, field, time, log, colormap }) => {
             hefp::replot::plot(&run, &field, time, log, &colormap).map(|p| println!("{}", p.display()))

@@ -362,6 +362,7 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
         "steps": sim.step,
         "particles": sim.particles.len(),
         "wall_seconds": { "total": wall_seconds, "stepping": wall_seconds - w.output_seconds, "output": w.output_seconds },
+        "phase_seconds": sim.times,
         "final": {
             "time_s": sim.time,
             "mass": totals.mass,

@@ -1,5 +1,5 @@
-//! The particle's own cell: its Voronoi cell among its Delaunay neighbours
-//! ([`crate::neighbours::delaunay_clip_lists`]), cut from a box of half-width `8h`
+//! The particle's own cell: its Voronoi cell among all points ([`Cells::build`]), cut
+//! from a box of half-width `8h`
 //! so that cells at free surfaces stay bounded.
 //!
 //! The cell gives every particle a volume (density is `ρ = m/V`, so density always
@@ -11,7 +11,7 @@
 //! with a particle's own image the wall (or the axis) itself.
 //!
 //! Free surfaces: every cell is also cut to a disc (a 16-gon) about its particle, of
-//! radius 1.25 mean distances to its Delaunay neighbours. Interior cells lie well inside their disc and are left whole; a cell at a
+//! radius 1.25 mean distances to its Voronoi neighbours. Interior cells lie well inside their disc and are left whole; a cell at a
 //! surface, or beside a hole, reaches one spacing into the vacuum and no farther. The
 //! disc comes from the positions alone and changes continuously with them: a surface
 //! rule that switches on and off (a gap in the neighbours' directions) makes cells jump
@@ -22,14 +22,14 @@
 //! Axisymmetric cells are rings: volume `V = 2π ∫ r dA`, face area `2π r_mid l`.
 //! Planar: `V = A` and face area `l` per unit depth.
 
-use crate::neighbours::{NeighbourList, MAX_CLIP};
+use crate::neighbours::{CellGrid, NeighbourList, MAX_CLIP};
 use rayon::prelude::*;
 
 /// Half-width of the box a cell is cut from, in spacings: large enough never to cut a
 /// cell that has neighbours all round (even beside a much larger cell).
 const BOX: f64 = 8.0;
 
-/// Radius of the disc a cell is cut to, in mean distances to its Delaunay neighbours:
+/// Radius of the disc a cell is cut to, in mean distances to its Voronoi neighbours:
 /// wide enough to leave interior cells whole (the stencil would not do: in a slab
 /// compressed along x it holds only near neighbours along x, and the disc would cut
 /// the cell across).
@@ -70,9 +70,19 @@ pub struct Cells {
     /// Centroid of the planar cell (m).
     pub centroid_x: Vec<f64>,
     pub centroid_y: Vec<f64>,
+    /// The faces of particle i are `blocks[i / BLOCK][first[i]..][..face_count[i]]`:
+    /// one growable array per block of particles, so that the store holds only the
+    /// faces there are (a fixed number of slots per particle took 1.3 kB each) and is
+    /// filled block by block in parallel, in the same order at any thread count.
     pub face_count: Vec<u32>,
-    pub faces: Vec<Face>,
+    first: Vec<u32>,
+    blocks: Vec<Vec<Face>>,
+    /// Scratch for [`Cells::share_faces`].
+    shared: Vec<Vec<Face>>,
 }
+
+/// Particles per block of the face store.
+const BLOCK: usize = 256;
 
 #[derive(Clone, Copy)]
 struct Vertex {
@@ -85,10 +95,14 @@ struct Vertex {
 const MAX_VERTICES: usize = 64;
 
 /// Cuts the polygon by the half-plane `(p − m)·n ≤ 0`; the new edge is labelled `label`.
-fn clip(poly: &mut Vec<Vertex>, mx: f64, my: f64, nx: f64, ny: f64, label: u32, out: &mut Vec<Vertex>) {
+/// Returns whether it cut anything off.
+fn clip(poly: &mut Vec<Vertex>, mx: f64, my: f64, nx: f64, ny: f64, label: u32, out: &mut Vec<Vertex>) -> bool {
+    let side = |v: &Vertex| (v.x - mx) * nx + (v.y - my) * ny;
+    if poly.iter().all(|v| side(v) <= 0.0) {
+        return false;
+    }
     out.clear();
     let k = poly.len();
-    let side = |v: &Vertex| (v.x - mx) * nx + (v.y - my) * ny;
     for a in 0..k {
         let (va, vb) = (poly[a], poly[(a + 1) % k]);
         let (sa, sb) = (side(&va), side(&vb));
@@ -109,6 +123,7 @@ fn clip(poly: &mut Vec<Vertex>, mx: f64, my: f64, nx: f64, ny: f64, label: u32, 
     if out.len() <= MAX_VERTICES {
         std::mem::swap(poly, out);
     }
+    true
 }
 
 /// The points cells are cut among: the real particles first, then images up to
@@ -120,29 +135,98 @@ pub struct CutPoints<'a> {
     pub solid: usize,
 }
 
-/// The outline of particle `i`'s cell (spacing `h`), into `poly`.
-fn outline(i: usize, list: &NeighbourList, pts: CutPoints, h: f64, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>) {
-    let CutPoints { x: px, y: py, solid } = pts;
-    let (xi, yi, b) = (px[i], py[i], BOX * h);
+/// The box a cell is cut from.
+fn start_box(xi: f64, yi: f64, h: f64, poly: &mut Vec<Vertex>) {
+    let b = BOX * h;
     poly.clear();
     for (x, y) in [(xi - b, yi - b), (xi + b, yi - b), (xi + b, yi + b), (xi - b, yi + b)] {
         poly.push(Vertex { x, y, edge: VACUUM });
     }
+}
+
+/// Four times the squared distance from (xi, yi) to the farthest corner of `poly`:
+/// points farther than that cannot cut it.
+fn reach2(poly: &[Vertex], xi: f64, yi: f64) -> f64 {
+    4.0 * poly.iter().map(|v| (v.x - xi).powi(2) + (v.y - yi).powi(2)).fold(0.0, f64::max)
+}
+
+/// The Voronoi cell of point `i` (spacing `h`) among all points, cut from its box, each
+/// edge labelled with the point across it: cut by the points of the grid cells around
+/// it, ring by ring, until the next ring lies beyond twice the cell's farthest corner.
+fn voronoi(i: usize, grid: &CellGrid, pts: CutPoints, h: f64, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>) {
+    let (px, py) = (pts.x, pts.y);
+    let (xi, yi) = (px[i], py[i]);
+    start_box(xi, yi, h, poly);
+    let mut far = reach2(poly, xi, yi);
+    for k in 0.. {
+        let inside = grid.for_each_in_ring(xi, yi, k, |j| {
+            let (dx, dy) = (px[j as usize] - xi, py[j as usize] - yi);
+            let d2 = dx * dx + dy * dy;
+            if d2 > 0.0 && d2 <= far {
+                let d = d2.sqrt();
+                if clip(poly, xi + 0.5 * dx, yi + 0.5 * dy, dx / d, dy / d, j, scratch) {
+                    far = reach2(poly, xi, yi);
+                }
+            }
+        });
+        let beyond = k as f64 * grid.cell_size();
+        if !inside || beyond * beyond >= far {
+            return;
+        }
+    }
+}
+
+/// The clip list of point `i` from its Voronoi cell: the points across its edges of
+/// positive length, nearest first (ties by index), so that a full list keeps the
+/// nearest faces.
+fn clip_list(i: usize, poly: &[Vertex], pts: CutPoints, found: &mut Vec<(f64, u32)>, slots: &mut [u32]) -> u32 {
+    found.clear();
+    let m = poly.len();
+    for e in 0..m {
+        let (p, q) = (poly[e], poly[(e + 1) % m]);
+        if p.edge != VACUUM && (q.x != p.x || q.y != p.y) {
+            let j = p.edge as usize;
+            found.push(((pts.x[j] - pts.x[i]).powi(2) + (pts.y[j] - pts.y[i]).powi(2), p.edge));
+        }
+    }
+    found.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    found.dedup_by_key(|c| c.1);
+    let k = found.len().min(MAX_CLIP);
+    for (c, &(_, j)) in slots.iter_mut().zip(&found[..k]) {
+        *c = j;
+    }
+    k as u32
+}
+
+/// The outline of particle `i`'s cell (spacing `h`) from its clip list, into `poly`:
+/// the box cut by the clip list, then [`finish_outline`].
+fn outline(i: usize, list: &NeighbourList, pts: CutPoints, h: f64, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>) {
+    let (px, py) = (pts.x, pts.y);
+    let (xi, yi) = (px[i], py[i]);
+    start_box(xi, yi, h, poly);
     for &j in list.clip_of(i) {
         let (dx, dy) = (px[j as usize] - xi, py[j as usize] - yi);
         let d = (dx * dx + dy * dy).sqrt();
-        // Points beyond twice the farthest corner cannot cut the cell.
-        let rmax2 = poly.iter().map(|v| (v.x - xi).powi(2) + (v.y - yi).powi(2)).fold(0.0, f64::max);
-        if d * d <= 4.0 * rmax2 {
-            let label = if (j as usize) < solid { j } else { VACUUM };
-            clip(poly, xi + 0.5 * dx, yi + 0.5 * dy, dx / d, dy / d, label, scratch);
+        if d * d <= reach2(poly, xi, yi) {
+            clip(poly, xi + 0.5 * dx, yi + 0.5 * dy, dx / d, dy / d, j, scratch);
         }
     }
-    let clips = list.clip_of(i);
+    finish_outline(i, list.clip_of(i), pts, h, poly, scratch);
+}
+
+/// Edges towards vacuum points become vacuum faces, and the cell is cut to its disc
+/// where it reaches beyond it (a surface, or a hole).
+fn finish_outline(i: usize, clips: &[u32], pts: CutPoints, h: f64, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>) {
+    let CutPoints { x: px, y: py, solid } = pts;
+    let (xi, yi) = (px[i], py[i]);
+    for v in poly.iter_mut() {
+        if v.edge != VACUUM && v.edge as usize >= solid {
+            v.edge = VACUUM;
+        }
+    }
     let reach: f64 =
         clips.iter().map(|&j| ((px[j as usize] - xi).powi(2) + (py[j as usize] - yi).powi(2)).sqrt()).sum();
     let radius = if clips.is_empty() { LONE_APOTHEM * h } else { REACH * reach / clips.len() as f64 };
-    // The disc: only where the cell reaches beyond it (a surface, or a hole).
     let beyond = |v: &Vertex| (v.x - xi).powi(2) + (v.y - yi).powi(2) > radius * radius;
     if poly.iter().any(beyond) {
         for k in 0..DISC_SIDES {
@@ -167,21 +251,16 @@ fn moments(poly: &[Vertex]) -> (f64, f64, f64) {
     (a, ar, az)
 }
 
-/// Cuts the cell of particle `i`.
-fn cut(
+/// Area, volume, centroid and faces of particle `i`'s cell from its outline `poly`.
+fn measure(
     i: usize,
-    list: &NeighbourList,
+    poly: &[Vertex],
     pts: CutPoints,
-    h: &[f64],
     axisymmetric: bool,
-    poly: &mut Vec<Vertex>,
-    scratch: &mut Vec<Vertex>,
-    out: (&mut f64, &mut f64, &mut u32, &mut [Face]),
+    out: (&mut f64, &mut f64, &mut u32, &mut [Face; MAX_FACES]),
     centroid: (&mut f64, &mut f64),
 ) {
     let (area, volume, count, faces) = out;
-    outline(i, list, pts, h[i], poly, scratch);
-    // Area, first moment (for the ring volume) and faces.
     let (a, ar, az) = moments(poly);
     let mut nf = 0;
     let k = poly.len();
@@ -241,44 +320,83 @@ pub fn fraction_behind(
 }
 
 impl Cells {
-    /// Cells of the real particles at positions (px, py): the real ones first, then
-    /// images up to `solid`, then vacuum points ([`crate::surface`]); spacings `h`. A real neighbour that cuts a cell but did not
-    /// find the particle in its own search (a large cell beside small ones) is added to
-    /// that neighbour's clip list and its cell cut again, so that every face between
-    /// two real particles is seen from both sides.
-    pub fn build(&mut self, list: &mut NeighbourList, pts: CutPoints, h: &[f64], axisymmetric: bool) {
+    /// Cells of the real particles among all points `pts` (the real ones first, then
+    /// images up to `solid`, then vacuum points, [`crate::surface`]); spacings `h`.
+    ///
+    /// Each cell is the particle's Voronoi cell among all points, cut from a box (and to
+    /// its disc, see the module's notes); the points across its edges become its clip
+    /// list (its Voronoi, or Delaunay, neighbours), found for each particle on its own
+    /// from a grid of the points (so in parallel, where a global triangulation is one
+    /// serial pass). A real neighbour that cuts a cell but did not find the particle
+    /// (round-off where four points are cocircular) is added to that neighbour's clip
+    /// list and its cell cut again, so that every face between two real particles is
+    /// seen from both sides.
+    pub fn build(
+        &mut self,
+        grid: &mut CellGrid,
+        list: &mut NeighbourList,
+        pts: CutPoints,
+        h: &[f64],
+        axisymmetric: bool,
+    ) {
         let n = list.count.len();
-        self.area.resize(n, 0.0);
-        self.volume.resize(n, 0.0);
+        for v in [&mut self.area, &mut self.volume, &mut self.centroid_x, &mut self.centroid_y] {
+            v.resize(n, 0.0);
+        }
         self.face_count.resize(n, 0);
-        self.faces.resize(n * MAX_FACES, Face::default());
-        self.centroid_x.resize(n, 0.0);
-        self.centroid_y.resize(n, 0.0);
-        let lst = &*list;
-        (&mut self.area, &mut self.volume, &mut self.face_count, &mut self.centroid_x, &mut self.centroid_y)
+        self.first.resize(n, 0);
+        self.blocks.resize_with(n.div_ceil(BLOCK), Vec::new);
+        grid.build_scaled(pts.x, pts.y, h, 0.75);
+        let grid = &*grid;
+        (
+            self.blocks.par_iter_mut(),
+            self.area.par_chunks_mut(BLOCK),
+            self.volume.par_chunks_mut(BLOCK),
+            self.centroid_x.par_chunks_mut(BLOCK),
+            self.centroid_y.par_chunks_mut(BLOCK),
+            self.face_count.par_chunks_mut(BLOCK),
+            self.first.par_chunks_mut(BLOCK),
+            list.clip[..n * MAX_CLIP].par_chunks_mut(BLOCK * MAX_CLIP),
+            list.clip_count[..n].par_chunks_mut(BLOCK),
+        )
             .into_par_iter()
-            .zip(self.faces.par_chunks_mut(MAX_FACES))
             .enumerate()
             .for_each_init(
-                || (Vec::with_capacity(MAX_VERTICES), Vec::with_capacity(MAX_VERTICES)),
-                |(poly, scratch), (i, ((area, volume, count, cx, cy), faces))| {
-                    cut(i, lst, pts, h, axisymmetric, poly, scratch, (area, volume, count, faces), (cx, cy));
+                || {
+                    let v = Vec::with_capacity(MAX_VERTICES);
+                    (v.clone(), v, Vec::with_capacity(MAX_CLIP), [Face::default(); MAX_FACES])
+                },
+                |(poly, scratch, found, faces), (b, (block, area, volume, cx, cy, count, first, slots, clip_count))| {
+                    block.clear();
+                    for k in 0..area.len() {
+                        let i = b * BLOCK + k;
+                        let slots = &mut slots[k * MAX_CLIP..(k + 1) * MAX_CLIP];
+                        voronoi(i, grid, pts, h[i], poly, scratch);
+                        clip_count[k] = clip_list(i, poly, pts, found, slots);
+                        finish_outline(i, &slots[..clip_count[k] as usize], pts, h[i], poly, scratch);
+                        let out = (&mut area[k], &mut volume[k], &mut count[k], &mut *faces);
+                        measure(i, poly, pts, axisymmetric, out, (&mut cx[k], &mut cy[k]));
+                        first[k] = block.len() as u32;
+                        block.extend_from_slice(&faces[..count[k] as usize]);
+                    }
                 },
             );
-        let (mut poly, mut scratch) = (Vec::new(), Vec::new());
+        let (mut poly, mut scratch, mut faces) = (Vec::new(), Vec::new(), [Face::default(); MAX_FACES]);
         for _pass in 0..3 {
-            let mut missing: Vec<(u32, u32)> = Vec::new();
-            for i in 0..n {
-                for f in self.faces_of(i) {
-                    let j = f.neighbour as usize;
-                    if j < n
-                        && !self.faces_of(j).iter().any(|g| g.neighbour as usize == i)
-                        && !list.clip_of(j).contains(&(i as u32))
-                    {
-                        missing.push((j as u32, i as u32));
-                    }
-                }
-            }
+            let this = &*self;
+            let lst = &*list;
+            let mut missing: Vec<(u32, u32)> = (0..n)
+                .into_par_iter()
+                .flat_map_iter(|i| {
+                    this.faces_of(i).iter().filter_map(move |f| {
+                        let j = f.neighbour as usize;
+                        let seen = j >= n
+                            || this.faces_of(j).iter().any(|g| g.neighbour as usize == i)
+                            || lst.clip_of(j).contains(&(i as u32));
+                        (!seen).then_some((j as u32, i as u32))
+                    })
+                })
+                .collect();
             if missing.is_empty() {
                 break;
             }
@@ -302,10 +420,14 @@ impl Cells {
                 }
                 last = j;
                 let j = j as usize;
-                let faces = &mut self.faces[j * MAX_FACES..(j + 1) * MAX_FACES];
-                let out = (&mut self.area[j], &mut self.volume[j], &mut self.face_count[j], faces);
+                let out = (&mut self.area[j], &mut self.volume[j], &mut self.face_count[j], &mut faces);
                 let centroid = (&mut self.centroid_x[j], &mut self.centroid_y[j]);
-                cut(j, list, pts, h, axisymmetric, &mut poly, &mut scratch, out, centroid);
+                outline(j, list, pts, h[j], &mut poly, &mut scratch);
+                measure(j, &poly, pts, axisymmetric, out, centroid);
+                // The cut again goes to the end of its block (what it had is left unused).
+                let block = &mut self.blocks[j / BLOCK];
+                self.first[j] = block.len() as u32;
+                block.extend_from_slice(&faces[..self.face_count[j] as usize]);
             }
         }
         self.share_faces(axisymmetric);
@@ -320,8 +442,6 @@ impl Cells {
     /// copies agree bit for bit and pair fluxes conserve momentum and energy exactly.
     fn share_faces(&mut self, axisymmetric: bool) {
         let n = self.face_count.len();
-        let (count, faces) = (&self.face_count, &self.faces);
-        let of = |i: usize| &faces[i * MAX_FACES..i * MAX_FACES + count[i] as usize];
         let shared = |f: &Face, g: &Face| -> Face {
             // Tangent of f; g lies on the same line, its interval measured along it.
             let (tx, ty) = (-f.ny, f.nx);
@@ -334,30 +454,37 @@ impl Cells {
             let area = if axisymmetric { 2.0 * std::f64::consts::PI * mx.max(0.0) * len } else { len };
             Face { neighbour: f.neighbour, area, nx: f.nx, ny: f.ny, mx, my, len }
         };
-        let mut out = faces.clone();
-        out.par_chunks_mut(MAX_FACES).enumerate().for_each(|(i, mine)| {
-            for f in mine[..count[i] as usize].iter_mut() {
-                let j = f.neighbour as usize;
-                if j >= n {
-                    continue;
+        let mut out = std::mem::take(&mut self.shared);
+        out.resize_with(self.blocks.len(), Vec::new);
+        let this = &*self;
+        out.par_iter_mut().enumerate().for_each(|(b, block)| {
+            block.clone_from(&this.blocks[b]);
+            for i in b * BLOCK..((b + 1) * BLOCK).min(n) {
+                let start = this.first[i] as usize;
+                for f in block[start..start + this.face_count[i] as usize].iter_mut() {
+                    let j = f.neighbour as usize;
+                    if j >= n {
+                        continue;
+                    }
+                    let Some(g) = this.faces_of(j).iter().find(|g| g.neighbour as usize == i) else {
+                        f.neighbour = VACUUM;
+                        continue;
+                    };
+                    *f = if i < j {
+                        shared(f, g)
+                    } else {
+                        let s = shared(g, f);
+                        Face { neighbour: f.neighbour, nx: -s.nx, ny: -s.ny, ..s }
+                    };
                 }
-                let Some(g) = of(j).iter().find(|g| g.neighbour as usize == i) else {
-                    f.neighbour = VACUUM;
-                    continue;
-                };
-                *f = if i < j {
-                    shared(f, g)
-                } else {
-                    let s = shared(g, f);
-                    Face { neighbour: f.neighbour, nx: -s.nx, ny: -s.ny, ..s }
-                };
             }
         });
-        self.faces = out;
+        self.shared = std::mem::replace(&mut self.blocks, out);
     }
 
     pub fn faces_of(&self, i: usize) -> &[Face] {
-        &self.faces[i * MAX_FACES..i * MAX_FACES + self.face_count[i] as usize]
+        let start = self.first[i] as usize;
+        &self.blocks[i / BLOCK][start..start + self.face_count[i] as usize]
     }
 }
 
@@ -387,9 +514,8 @@ mod tests {
     fn interior_cells_are_closed_and_tile_the_lattice() {
         let (x, y, h) = cloud(12, 0.5);
         let mut list = select_brute_force(&x, &y, &h, &RULE);
-        crate::neighbours::delaunay_clip_lists(&x, &y, &mut list);
         let mut c = Cells::default();
-        c.build(&mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, false);
+        c.build(&mut CellGrid::default(), &mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, false);
         for i in 0..x.len() {
             let interior = (2.5..9.5).contains(&x[i]) && (2.5..9.5).contains(&y[i]);
             if !interior {
@@ -408,9 +534,8 @@ mod tests {
     fn a_shared_face_is_the_same_seen_from_both_sides() {
         let (x, y, h) = cloud(10, 0.6);
         let mut list = select_brute_force(&x, &y, &h, &RULE);
-        crate::neighbours::delaunay_clip_lists(&x, &y, &mut list);
         let mut c = Cells::default();
-        c.build(&mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, false);
+        c.build(&mut CellGrid::default(), &mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, false);
         let closed = |k: usize| c.faces_of(k).iter().all(|f| f.neighbour != VACUUM);
         let mut shared = 0;
         for i in (0..x.len()).filter(|&i| closed(i)) {
@@ -445,9 +570,14 @@ mod tests {
         for axisymmetric in [false, true] {
             let xs: Vec<f64> = x.iter().map(|v| v + if axisymmetric { 20.0 } else { 0.0 }).collect();
             let mut list = select_brute_force(&xs, &y, &h, &RULE);
-            crate::neighbours::delaunay_clip_lists(&xs, &y, &mut list);
             let mut c = Cells::default();
-            c.build(&mut list, CutPoints { x: &xs, y: &y, solid: xs.len() }, &h, axisymmetric);
+            c.build(
+                &mut CellGrid::default(),
+                &mut list,
+                CutPoints { x: &xs, y: &y, solid: xs.len() },
+                &h,
+                axisymmetric,
+            );
             let (mut sx, mut sy, mut total, mut vacuum) = (0.0, 0.0, 0.0, 0);
             for i in 0..xs.len() {
                 for f in c.faces_of(i) {
@@ -477,7 +607,7 @@ mod tests {
         let (x, y, h) = (vec![5.0], vec![0.0], vec![0.5]);
         let mut list = select_brute_force(&x, &y, &h, &RULE);
         let mut c = Cells::default();
-        c.build(&mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, true);
+        c.build(&mut CellGrid::default(), &mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, true);
         let a = 0.25;
         assert!((c.area[0] - a).abs() < 1e-14);
         assert!((c.volume[0] - 2.0 * std::f64::consts::PI * a * 5.0).abs() < 1e-12);

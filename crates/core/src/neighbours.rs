@@ -38,9 +38,8 @@ pub struct NeighbourList {
     pub index: Vec<u32>,
     /// Bit k set: sector k holds no neighbour.
     pub empty_sectors: Vec<u8>,
-    /// The points whose bisectors cut the particle's cell: its Delaunay neighbours
-    /// among all points (see [`delaunay_clip_lists`]), or before that the nearest
-    /// candidates of the search.
+    /// The points whose bisectors cut the particle's cell: its Voronoi (Delaunay)
+    /// neighbours among all points, set by [`crate::cells::Cells::build`].
     pub clip_count: Vec<u32>,
     pub clip: Vec<u32>,
 }
@@ -61,22 +60,27 @@ impl NeighbourList {
     pub fn clip_of(&self, i: usize) -> &[u32] {
         &self.clip[i * MAX_CLIP..i * MAX_CLIP + self.clip_count[i] as usize]
     }
-
-    /// Keeps the nearest sorted candidates as the clip list of particle `i`.
-    fn keep_clip(cand: &[(f64, u32)], clip: &mut [u32], count: &mut u32) {
-        let k = cand.len().min(MAX_CLIP);
-        for (c, &(_, j)) in clip.iter_mut().zip(&cand[..k]) {
-            *c = j;
-        }
-        *count = k as u32;
-    }
 }
 
 /// Sector 0..8 of the direction (dx, dy), sectors centred on multiples of 45°.
+/// Found by comparisons with tan 22.5° (no arctangent: this runs for every candidate).
 pub fn sector(dx: f64, dy: f64) -> usize {
-    let a = dy.atan2(dx) + std::f64::consts::FRAC_PI_8;
-    let k = (a / std::f64::consts::FRAC_PI_4).floor() as i64;
-    k.rem_euclid(8) as usize
+    const TAN: f64 = 0.41421356237309503; // tan(π/8) = √2 − 1
+    let (ax, ay) = (dx.abs(), dy.abs());
+    // Octant of the first quadrant: 0 near the x axis, 1 the diagonal, 2 near the y axis.
+    let q = if ay < TAN * ax {
+        0
+    } else if ax < TAN * ay {
+        2
+    } else {
+        1
+    };
+    match (dx >= 0.0, dy >= 0.0) {
+        (true, true) => q,
+        (false, true) => 4 - q,
+        (false, false) => (4 + q) % 8,
+        (true, false) => (8 - q) % 8,
+    }
 }
 
 /// Candidates sorted by (distance², index): the deterministic order of selection.
@@ -89,9 +93,10 @@ fn select_from(
     px: &[f64],
     py: &[f64],
     out: &mut [u32],
-) -> (u32, u8) {
+) -> (u32, u8, bool) {
     cand.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     let mut factor = rule.stencil_factor;
+    let mut widened = false;
     loop {
         let disc2 = (factor * h).powi(2);
         let mut taken = 0u8;
@@ -113,49 +118,10 @@ fn select_from(
         let offsets = out[..n].iter().map(|&j| (px[j as usize] - xi, py[j as usize] - yi));
         let ok = stencil::well_conditioned(&stencil::moment_matrix(offsets));
         if ok || n == cand.len() || n == MAX_NEIGHBOURS || factor >= rule.search_factor {
-            return (n as u32, !taken);
+            return (n as u32, !taken, widened || !ok);
         }
+        widened = true;
         factor = (factor * 1.5).min(rule.search_factor);
-    }
-}
-
-/// Replaces the clip lists of the real particles (the first `list.count.len()` points)
-/// by their Delaunay neighbours among all points: exactly the particles that share a
-/// Voronoi face with them, found the same way from both sides of every face, so cells
-/// agree on their shared faces even where a large cell borders small ones.
-pub fn delaunay_clip_lists(px: &[f64], py: &[f64], list: &mut NeighbourList) {
-    let n = list.count.len();
-    let points: Vec<delaunator::Point> = px.iter().zip(py).map(|(&x, &y)| delaunator::Point { x, y }).collect();
-    let tri = delaunator::triangulate(&points);
-    if tri.triangles.is_empty() {
-        return; // fewer than three points or all on a line: keep the search's lists
-    }
-    list.clip_count[..n].fill(0);
-    let mut add = |a: usize, b: usize| {
-        if a < n {
-            let c = list.clip_count[a] as usize;
-            let slot = &mut list.clip[a * MAX_CLIP..a * MAX_CLIP + c];
-            if c < MAX_CLIP && !slot.contains(&(b as u32)) {
-                list.clip[a * MAX_CLIP + c] = b as u32;
-                list.clip_count[a] += 1;
-            }
-        }
-    };
-    for t in tri.triangles.chunks_exact(3) {
-        for k in 0..3 {
-            let (a, b) = (t[k], t[(k + 1) % 3]);
-            add(a, b);
-            add(b, a);
-        }
-    }
-    for i in 0..n {
-        // Nearest first, so that a full list keeps the nearest faces.
-        let c = list.clip_count[i] as usize;
-        let slot = &mut list.clip[i * MAX_CLIP..i * MAX_CLIP + c];
-        slot.sort_unstable_by(|&a, &b| {
-            let d = |j: u32| (px[j as usize] - px[i]).powi(2) + (py[j as usize] - py[i]).powi(2);
-            d(a).total_cmp(&d(b)).then(a.cmp(&b))
-        });
     }
 }
 
@@ -168,6 +134,8 @@ pub struct CellGrid {
     start: Vec<u32>,
     points: Vec<u32>,
     cell_of: Vec<u32>,
+    /// Scratch for the median spacing.
+    spacings: Vec<f64>,
 }
 
 impl CellGrid {
@@ -212,6 +180,17 @@ impl CellGrid {
         self.cell_of = cell_of;
     }
 
+    /// Bins the points into cells of `factor` times the median of the spacings `h`.
+    pub fn build_scaled(&mut self, px: &[f64], py: &[f64], h: &[f64], factor: f64) {
+        let mut hs = std::mem::take(&mut self.spacings);
+        hs.clear();
+        hs.extend_from_slice(h);
+        let mid = hs.len() / 2;
+        let cell = if hs.is_empty() { 1.0 } else { *hs.select_nth_unstable_by(mid, f64::total_cmp).1 };
+        self.spacings = hs;
+        self.build(px, py, factor * cell);
+    }
+
     fn coords(&self, x: f64, y: f64) -> [usize; 2] {
         let cx = ((x - self.origin[0]) / self.size).floor().clamp(0.0, (self.dims[0] - 1) as f64);
         let cy = ((y - self.origin[1]) / self.size).floor().clamp(0.0, (self.dims[1] - 1) as f64);
@@ -221,6 +200,45 @@ impl CellGrid {
     fn cell_index(&self, x: f64, y: f64) -> usize {
         let [cx, cy] = self.coords(x, y);
         cy * self.dims[0] + cx
+    }
+
+    /// Side of a grid cell (m).
+    pub fn cell_size(&self) -> f64 {
+        self.size
+    }
+
+    /// Calls `f` for every point in the grid cells `k` cells away (in the max norm) from
+    /// the one holding (x, y); false when that ring lies wholly outside the grid (every
+    /// point has been visited by rings 0..k).
+    pub fn for_each_in_ring(&self, x: f64, y: f64, k: usize, mut f: impl FnMut(u32)) -> bool {
+        let [cx, cy] = self.coords(x, y);
+        let (nx, ny) = (self.dims[0] as i64, self.dims[1] as i64);
+        let (cx, cy, k) = (cx as i64, cy as i64, k as i64);
+        if cx - k < 0 && cy - k < 0 && cx + k >= nx && cy + k >= ny {
+            return false;
+        }
+        let mut row = |gy: i64, x0: i64, x1: i64| {
+            let (x0, x1) = (x0.max(0), x1.min(nx - 1));
+            if gy < 0 || gy >= ny || x0 > x1 {
+                return;
+            }
+            let base = gy as usize * self.dims[0];
+            let (a, b) = (self.start[base + x0 as usize] as usize, self.start[base + x1 as usize + 1] as usize);
+            for &p in &self.points[a..b] {
+                f(p);
+            }
+        };
+        if k == 0 {
+            row(cy, cx, cx);
+            return true;
+        }
+        row(cy - k, cx - k, cx + k);
+        row(cy + k, cx - k, cx + k);
+        for gy in cy - k + 1..cy + k {
+            row(gy, cx - k, cx - k);
+            row(gy, cx + k, cx + k);
+        }
+        true
     }
 
     /// Calls `f` for every point in the cells that overlap the disc of radius `r`.
@@ -243,33 +261,42 @@ impl CellGrid {
 /// the remaining points are boundary images that can be neighbours but need none.
 pub fn select(grid: &mut CellGrid, px: &[f64], py: &[f64], h: &[f64], rule: &SelectionRule, list: &mut NeighbourList) {
     let n = h.len();
-    let mut hs: Vec<f64> = h.to_vec();
-    let mid = n / 2;
-    let cell = if n > 0 { *hs.select_nth_unstable_by(mid, f64::total_cmp).1 } else { 1.0 };
-    grid.build(px, py, 1.5 * cell);
+    grid.build_scaled(px, py, h, 0.5 * rule.stencil_factor);
     list.resize(n);
     let grid = &*grid;
     list.index
         .par_chunks_mut(MAX_NEIGHBOURS)
         .zip(list.count.par_iter_mut())
         .zip(list.empty_sectors.par_iter_mut())
-        .zip(list.clip.par_chunks_mut(MAX_CLIP))
-        .zip(list.clip_count.par_iter_mut())
         .enumerate()
-        .for_each_init(Vec::new, |cand, (i, ((((out, count), empty), clip), clip_count))| {
-            cand.clear();
+        .for_each_init(Vec::new, |cand, (i, ((out, count), empty))| {
             let (xi, yi) = (px[i], py[i]);
-            let r = rule.search_factor * h[i];
-            grid.for_each_near(xi, yi, r, |j| {
-                if j as usize != i {
-                    let d2 = (px[j as usize] - xi).powi(2) + (py[j as usize] - yi).powi(2);
-                    if d2 <= r * r {
-                        cand.push((d2, j));
+            let gather = |cand: &mut Vec<(f64, u32)>, r: f64| {
+                cand.clear();
+                grid.for_each_near(xi, yi, r, |j| {
+                    if j as usize != i {
+                        let d2 = (px[j as usize] - xi).powi(2) + (py[j as usize] - yi).powi(2);
+                        if d2 <= r * r {
+                            cand.push((d2, j));
+                        }
                     }
-                }
-            });
-            (*count, *empty) = select_from(cand, xi, yi, h[i], rule, px, py, out);
-            NeighbourList::keep_clip(cand, clip, clip_count);
+                });
+            };
+            // First the stencil's own disc: if it fills every sector and the smallest
+            // stencil and is well conditioned, no point farther out could join (the
+            // rule takes a farther point only for an empty sector, a short stencil or
+            // a widening), so the full search would choose the same.
+            let r = rule.search_factor * h[i];
+            let disc = (rule.stencil_factor * h[i]).min(r);
+            gather(cand, disc);
+            let (k, e, widened) = select_from(cand, xi, yi, h[i], rule, px, py, out);
+            (*count, *empty) = if e == 0 && k as usize >= rule.min_neighbours && !widened {
+                (k, e)
+            } else {
+                gather(cand, r);
+                let (k, e, _) = select_from(cand, xi, yi, h[i], rule, px, py, out);
+                (k, e)
+            };
         });
 }
 
@@ -288,9 +315,8 @@ pub fn select_brute_force(px: &[f64], py: &[f64], h: &[f64], rule: &SelectionRul
             }
         }
         let out = &mut list.index[i * MAX_NEIGHBOURS..(i + 1) * MAX_NEIGHBOURS];
-        (list.count[i], list.empty_sectors[i]) = select_from(&mut cand, px[i], py[i], h[i], rule, px, py, out);
-        let clip = &mut list.clip[i * MAX_CLIP..(i + 1) * MAX_CLIP];
-        NeighbourList::keep_clip(&cand, clip, &mut list.clip_count[i]);
+        let (count, empty, _) = select_from(&mut cand, px[i], py[i], h[i], rule, px, py, out);
+        (list.count[i], list.empty_sectors[i]) = (count, empty);
     }
     list
 }
@@ -350,5 +376,15 @@ mod tests {
         assert_eq!(sector(-1.0, 0.0), 4);
         assert_eq!(sector(1.0, -1.0), 7);
         assert_eq!(sector(1.0, -0.01), 0);
+        // Away from the edges, the sector of the angle itself.
+        for k in 0..3600 {
+            let deg = k as f64 * 0.1 + 0.05;
+            if (deg - 22.5).rem_euclid(45.0) < 1e-6 {
+                continue;
+            }
+            let a = deg.to_radians();
+            let expected = ((deg + 22.5) / 45.0).floor() as usize % 8;
+            assert_eq!(sector(a.cos(), a.sin()), expected, "{deg}°");
+        }
     }
 }

@@ -17,7 +17,7 @@
 
 use serde::{Deserialize, Serialize};
 
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Particles {
     pub id: Vec<u64>,
     pub material: Vec<u16>,
@@ -49,6 +49,64 @@ pub struct Particles {
     pub light: Vec<f64>,
     /// Next id to hand out on insertion.
     pub next_id: u64,
+}
+
+/// The f64 fields, listed once: this drives copying, removal and reordering.
+macro_rules! scalar_fields {
+    ($($f:ident),* $(,)?) => {
+        impl Particles {
+            /// Every f64 field, so that bulk operations treat them all alike.
+            fn scalar_fields_mut(&mut self) -> [&mut Vec<f64>; [$(stringify!($f)),*].len()] {
+                [$(&mut self.$f),*]
+            }
+
+            fn clone_scalars_from(&mut self, src: &Particles) {
+                $(self.$f.clone_from(&src.$f);)*
+            }
+        }
+    };
+}
+
+scalar_fields!(
+    mass,
+    x,
+    y,
+    vx,
+    vy,
+    rho,
+    e,
+    p,
+    c,
+    h,
+    h0,
+    sxx,
+    syy,
+    sxy,
+    sqq,
+    eps_p,
+    crack,
+    shear,
+    temperature,
+    burn,
+    light,
+);
+
+/// Field by field, so that `clone_from` reuses the arrays it overwrites (the step
+/// copies the whole state twice).
+impl Clone for Particles {
+    fn clone(&self) -> Self {
+        let mut p = Particles::default();
+        p.clone_from(self);
+        p
+    }
+
+    fn clone_from(&mut self, src: &Self) {
+        self.id.clone_from(&src.id);
+        self.material.clone_from(&src.material);
+        self.body.clone_from(&src.body);
+        self.clone_scalars_from(src);
+        self.next_id = src.next_id;
+    }
 }
 
 /// The state of one particle, for building and for insertion.
@@ -147,33 +205,6 @@ impl Particles {
         self.crack[i] = q.crack;
         self.burn[i] = q.burn;
         self.light[i] = q.light;
-    }
-
-    /// Every f64 field, so that bulk operations treat them all alike.
-    fn scalar_fields_mut(&mut self) -> [&mut Vec<f64>; 21] {
-        [
-            &mut self.mass,
-            &mut self.x,
-            &mut self.y,
-            &mut self.vx,
-            &mut self.vy,
-            &mut self.rho,
-            &mut self.e,
-            &mut self.p,
-            &mut self.c,
-            &mut self.h,
-            &mut self.h0,
-            &mut self.sxx,
-            &mut self.syy,
-            &mut self.sxy,
-            &mut self.sqq,
-            &mut self.eps_p,
-            &mut self.crack,
-            &mut self.shear,
-            &mut self.temperature,
-            &mut self.burn,
-            &mut self.light,
-        ]
     }
 
     /// Removes the particles whose `remove` flag is set, keeping the order of the rest

@@ -4,16 +4,18 @@
 //! step:
 //!   1. boundary images of the mirror and periodic sides        (boundary)
 //!   2. neighbours: cell list, sector rule, stencil widening     (neighbours)
-//!   3. Delaunay neighbours, cells, ρ = m/V and spacing, burn, EOS (cells, burn, eos)
+//!   3. Voronoi neighbours and cells, ρ = m/V and spacing, burn, EOS (cells, burn, eos)
+//!      (1–3 are those the last step ended with, unless the particles were moved since)
 //!   4. least-squares coefficients ψ and gradients                (stencil)
 //!   5. rates at tⁿ: face interface states → dw/dt, dE/dt         (physics::continuum)
 //!   6. time step from every limit                                (timestep)
 //!   7. predictor to tⁿ⁺¹ (Euler; a solid's density by its volume rate), plastic
 //!      relaxation and crack growth over the step; steps 3–5 again at the predictor
-//!      (same stencils, new Delaunay neighbours)
-//!   8. corrector: the mean of both rates (Heun, second order), relaxation and cracks
-//!   9. step 3 again, then the sides enforced, health check        (boundary)
-//!  10. cell-centroid nudge, insertion / merging / detached points  (cloud)
+//!      (same stencils, new Voronoi neighbours)
+//!   8. corrector: the mean of both rates (Heun, second order), relaxation and cracks,
+//!      cell-centroid nudge (gas)
+//!   9. sides enforced; steps 1–3 at the final positions; health check
+//!  10. insertion / merging / detached points                     (cloud)
 //! ```
 
 use crate::boundary::Domain;
@@ -34,6 +36,38 @@ use crate::timestep::{self, Choice, Controls, Limit};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::fmt;
+use std::time::Instant;
+
+/// Wall time spent in each phase of the step since the simulation was made or restarted
+/// (s), for the run manifest and the profiles of `docs/performance.md`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct PhaseTimes {
+    /// Boundary images, candidate search, sector rule, vacuum points.
+    pub neighbours: f64,
+    /// Voronoi neighbours, the cells, their shared faces; densities and spacings.
+    pub cells: f64,
+    /// Burn fractions, EOS, strength moduli, the gas energy floor.
+    pub eos: f64,
+    /// Least-squares coefficients, point states and gradients.
+    pub gradients: f64,
+    /// Face interface states and the rates.
+    pub rates: f64,
+    /// Time-step choice, predictor and corrector, relaxation, cracks, sides, health.
+    pub integrate: f64,
+    /// Merging, insertion and removal (and the rebuild after them).
+    pub upkeep: f64,
+}
+
+impl PhaseTimes {
+    pub fn total(&self) -> f64 {
+        self.neighbours + self.cells + self.eos + self.gradients + self.rates + self.integrate + self.upkeep
+    }
+}
+
+/// Adds the time since `start` to `slot`.
+fn lap(slot: &mut f64, start: Instant) {
+    *slot += start.elapsed().as_secs_f64();
+}
 
 /// Numerical parameters; every one has a default that the verification suite uses.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -204,6 +238,8 @@ pub struct Checkpoint {
 #[derive(Clone, Debug, Default)]
 struct Workspace {
     grid: CellGrid,
+    /// The grid of every point the cells are cut among.
+    cut_grid: CellGrid,
     list: NeighbourList,
     stencils: Stencils,
     cells: Cells,
@@ -216,6 +252,10 @@ struct Workspace {
     rates1: Rates,
     radius: Vec<f64>,
     saved: Particles,
+    /// A third state, so that the corrector needs no allocation.
+    spare: Particles,
+    /// Positions and spacings the neighbours and cells were last built for.
+    built: (Vec<f64>, Vec<f64>, Vec<f64>),
     settings_min_pressure: Vec<f64>,
     /// Whether each particle is a gas (its internal energy must stay above its floor).
     gas: Vec<bool>,
@@ -239,6 +279,8 @@ pub struct Simulation {
     pub floor_energy: f64,
     /// Stencils that needed widening or the pseudo-inverse in the last step.
     pub degenerate_stencils: usize,
+    /// Wall time per phase (not part of the state: a restart starts it from zero).
+    pub times: PhaseTimes,
     work: Workspace,
 }
 
@@ -265,6 +307,7 @@ impl Simulation {
             cloud_counts: CloudCounts::default(),
             floor_energy: 0.0,
             degenerate_stencils: 0,
+            times: PhaseTimes::default(),
             work: Workspace::default(),
         };
         if !sim.particles.is_empty() {
@@ -314,6 +357,7 @@ impl Simulation {
             cloud_counts: c.cloud_counts,
             floor_energy: c.floor_energy,
             degenerate_stencils: 0,
+            times: PhaseTimes::default(),
             work: Workspace::default(),
         }
     }
@@ -360,6 +404,7 @@ impl Simulation {
 
     /// Stages 1–2: images and neighbour lists at the current positions.
     fn build_neighbours(&mut self) {
+        let start = Instant::now();
         let rule = self.rule();
         let w = &mut self.work;
         let p = &self.particles;
@@ -371,12 +416,19 @@ impl Simulation {
         w.vacuum.find(&w.list, &w.points.x, &w.points.y);
         w.gas.clear();
         w.gas.extend(p.material.iter().map(|&m| self.materials[m as usize].is_gas()));
+        lap(&mut self.times.neighbours, start);
     }
 
     /// Stage 3 (without the EOS): cells at the current positions; the spacing, and the
     /// density of a gas (a solid's density follows its volume rate, see [`advance`]).
     fn update_cells(&mut self) {
         self.build_cells();
+        self.from_cells(true);
+    }
+
+    /// A gas's density `m/V` from the cells, and the spacings `√A` if `spacing`.
+    fn from_cells(&mut self, spacing: bool) {
+        let start = Instant::now();
         let w = &self.work;
         let p = &mut self.particles;
         let cells = &w.cells;
@@ -385,31 +437,68 @@ impl Simulation {
             if gas[i] {
                 *rho = m / cells.volume[i];
             }
-            *h = cells.area[i].sqrt();
+            if spacing {
+                *h = cells.area[i].sqrt();
+            }
         });
+        lap(&mut self.times.cells, start);
+    }
+
+    /// Whether the neighbours and cells in the workspace are those of the particles'
+    /// positions and spacings (as the end of the last step left them).
+    fn cells_current(&self) -> bool {
+        let (p, b) = (&self.particles, &self.work.built);
+        p.x == b.0 && p.y == b.1 && p.h == b.2
+    }
+
+    /// Neighbours and cells at the end of a step, for what is read between steps and
+    /// for the next step's start; remembered with the positions and spacings they are
+    /// for. The spacings stay those of the predictor's cells until the next step takes
+    /// them from these (a restart, whose workspace is empty, then searches with the
+    /// same radii as the uninterrupted run).
+    fn end_of_step_cells(&mut self) {
+        self.build_neighbours();
+        self.build_cells();
+        self.from_cells(false);
+        self.remember_built();
+    }
+
+    fn remember_built(&mut self) {
+        let (p, b) = (&self.particles, &mut self.work.built);
+        b.0.clone_from(&p.x);
+        b.1.clone_from(&p.y);
+        b.2.clone_from(&p.h);
     }
 
     /// The cells at the current positions, the particles untouched.
     fn build_cells(&mut self) {
+        let start = Instant::now();
         let w = &mut self.work;
         let p = &self.particles;
         w.points.update_positions(p);
         w.cut_x.clone_from(&w.points.x);
         w.cut_y.clone_from(&w.points.y);
         w.vacuum.append_positions(&p.x, &p.y, &w.points.images, &mut w.cut_x, &mut w.cut_y);
-        // The Delaunay neighbours of the current positions, so that the cells agree on
+        // The Voronoi neighbours of the current positions, so that the cells agree on
         // every shared face at every stage (the points move within a step).
-        neighbours::delaunay_clip_lists(&w.cut_x, &w.cut_y, &mut w.list);
         let pts = CutPoints { x: &w.cut_x, y: &w.cut_y, solid: w.points.len() };
-        w.cells.build(&mut w.list, pts, &p.h, self.geometry.is_axisymmetric());
+        w.cells.build(&mut w.cut_grid, &mut w.list, pts, &p.h, self.geometry.is_axisymmetric());
+        lap(&mut self.times.cells, start);
     }
 
     /// Stages 3–5: cells, burn at time `t`, EOS, stencils, gradients and rates of the
     /// current state.
     fn evaluate(&mut self, second: bool, t: f64) {
-        self.update_cells();
+        if second {
+            self.update_cells();
+        } else {
+            self.from_cells(true);
+        }
+        let start = Instant::now();
         burn(&mut self.particles, &self.materials, t);
         self.update_eos();
+        lap(&mut self.times.eos, start);
+        let start = Instant::now();
         let w = &mut self.work;
         let p = &self.particles;
         w.settings_min_pressure.clear();
@@ -419,6 +508,8 @@ impl Simulation {
         w.points.update_states(p, &self.materials);
         continuum::gradients(&w.list, &w.stencils, &mut w.points);
         continuum::contact_normals(&w.list, &mut w.points);
+        lap(&mut self.times.gradients, start);
+        let start = Instant::now();
         let set = Settings {
             axisymmetric: self.geometry.is_axisymmetric(),
             viscosity: Viscosity {
@@ -433,12 +524,17 @@ impl Simulation {
         };
         let out = if second { &mut w.rates1 } else { &mut w.rates0 };
         continuum::rates(&w.cells, &w.points, &set, out);
+        lap(&mut self.times.rates, start);
     }
 
     /// Advances by one step, landing exactly on `t_stop` if it comes first.
     pub fn step(&mut self, t_stop: f64) -> Result<StepReport, SimError> {
-        self.build_neighbours();
+        if !self.cells_current() {
+            self.build_neighbours();
+            self.build_cells();
+        }
         self.evaluate(false, self.time);
+        let start = Instant::now();
         let ctl = Controls {
             cfl: self.numerics.cfl,
             max_volume_change: self.numerics.max_volume_change,
@@ -480,10 +576,12 @@ impl Simulation {
         // A particle at the axis or a wall may step across it (see `timestep`).
         let p = &mut self.particles;
         self.domain.reflect(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
+        lap(&mut self.times.integrate, start);
         self.evaluate(true, self.time + dt);
+        let start = Instant::now();
         // Corrector: Heun's mean of the two rates, from the saved start.
-        let predicted = std::mem::take(&mut self.particles);
-        self.particles = self.work.saved.clone();
+        let predicted = std::mem::replace(&mut self.particles, std::mem::take(&mut self.work.spare));
+        self.particles.clone_from(&self.work.saved);
         advance(
             &mut self.particles,
             &self.work.saved,
@@ -494,27 +592,30 @@ impl Simulation {
         );
         relax_stress(&mut self.particles, &self.work.saved, &self.materials, dt);
         grow_cracks(&mut self.particles, &self.work.saved, &self.materials, dt);
-        self.work.saved = predicted;
+        self.work.spare = std::mem::replace(&mut self.work.saved, predicted);
         regularise(&mut self.particles, &self.work.cells, &self.work.gas);
 
-        // Cells before the periodic sides are enforced: the images still follow their
-        // sources with this step's transforms (a particle wrapped across a periodic side
-        // would pull its image a whole period away). Mirrors are safe to apply first.
+        // The sides, then fresh images, neighbours and cells at the final positions.
         let p = &mut self.particles;
         self.domain.reflect(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
         self.domain.keep_off_axis(&mut p.x, &mut p.vx, &p.h);
-        self.update_cells();
+        self.domain.enforce(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
+        lap(&mut self.times.integrate, start);
+        self.end_of_step_cells();
+        let start = Instant::now();
         burn(&mut self.particles, &self.materials, self.time + dt);
         if self.numerics.gas_energy_floor == FloorRule::Clamp {
             self.lift_to_floor();
         }
         self.update_eos();
-        let p = &mut self.particles;
-        self.domain.enforce(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
+        lap(&mut self.times.eos, start);
+        let start = Instant::now();
         self.time = if choice.limit == Limit::Output { t_stop } else { self.time + dt };
         self.step += 1;
         self.last_dt = Some(choice);
         self.check_health(choice)?;
+        lap(&mut self.times.integrate, start);
+        let start = Instant::now();
         let before = self.particles.len();
         let (w, rz) = (&self.work, self.geometry.is_axisymmetric());
         let pts = CutPoints { x: &w.cut_x, y: &w.cut_y, solid: w.points.len() };
@@ -525,12 +626,15 @@ impl Simulation {
             let p = &mut self.particles;
             self.domain.enforce(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
             // Keep the EOS consistent with the merged states, and the neighbours and
-            // cells with the particles, for what is read between steps (fragments).
-            // Densities and spacings wait for the next step's cells, as they always
-            // have (taking them here changes the next step's search radii).
+            // cells with the particles, for what is read between steps (fragments) and
+            // for the next step. Densities and spacings wait for the next step's start.
             self.update_eos();
+            lap(&mut self.times.upkeep, start);
             self.build_neighbours();
             self.build_cells();
+            self.remember_built();
+        } else {
+            lap(&mut self.times.upkeep, start);
         }
         Ok(StepReport { step: self.step, time: self.time, dt: choice })
     }
