@@ -5,7 +5,7 @@
 
 use anyhow::{anyhow, Result};
 use hefp_core::diagnostics::Totals;
-use hefp_core::Simulation;
+use hefp_core::{Particles, Simulation};
 use hefp_exact::noh::{noh, noh_shock_radius};
 use hefp_exact::riemann::{Primitive, RiemannSolution};
 use hefp_exact::sedov::Sedov;
@@ -779,13 +779,20 @@ state = {{ density = {rho0}, pressure = 0.0, velocity = {{ gradient = [[0.0, {w}
     };
     let ((rest, start), (spun, _)) = (build(0.0)?, build(omega)?);
     let (pr, ps) = (&rest.particles, &spun.particles);
-    if pr.len() != ps.len() || pr.id != ps.id {
+    // The same particle in both disks, matched by id (each run keeps its own order).
+    let by_id = |p: &Particles| {
+        let mut k: Vec<usize> = (0..p.len()).collect();
+        k.sort_by_key(|&i| p.id[i]);
+        k
+    };
+    let (kr, ks) = (by_id(pr), by_id(ps));
+    if pr.len() != ps.len() || kr.iter().zip(&ks).any(|(&a, &b)| pr.id[a] != ps.id[b]) {
         return Err(anyhow!("objectivity: the two disks' particles differ ({} and {})", pr.len(), ps.len()));
     }
     let turned = omega * spun.time;
     let (c, sn) = (turned.cos(), turned.sin());
     let (mut e_rot, mut e_fixed, mut norm) = (0.0, 0.0, 0.0);
-    for i in 0..pr.len() {
+    for (&i, &j) in kr.iter().zip(&ks) {
         let r = deviator(pr, i);
         // R S Rᵀ in the plane; the out-of-plane component is unchanged.
         let rot = [
@@ -794,7 +801,7 @@ state = {{ density = {rho0}, pressure = 0.0, velocity = {{ gradient = [[0.0, {w}
             c * sn * (r[0] - r[1]) + (c * c - sn * sn) * r[2],
             r[3],
         ];
-        let now = deviator(ps, i);
+        let now = deviator(ps, j);
         let m = pr.mass[i];
         e_rot += m * ss(std::array::from_fn(|k| now[k] - rot[k]));
         e_fixed += m * ss(std::array::from_fn(|k| now[k] - r[k]));

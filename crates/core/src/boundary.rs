@@ -122,15 +122,13 @@ impl Domain {
                 |dist: &dyn Fn(usize) -> f64| -> f64 { (0..n).map(|j| radius[j] - dist(j)).fold(0.0, f64::max) };
             let band_lo = reach(&|j| coord(j) - lo);
             let band_hi = reach(&|j| hi - coord(j));
+            // Candidates: every particle, then the images of the sides before this one.
             let existing = images.len();
-            let candidates: Vec<Image> = (0..n)
-                .map(|j| Image { source: j as u32, s: [1.0, 1.0], t: [0.0, 0.0] })
-                .chain(images[..existing].iter().copied())
-                .collect();
             let mut sign = [1.0, 1.0];
             sign[d] = -1.0;
             let mut shift = [0.0, 0.0];
-            for c in &candidates {
+            for k in 0..n + existing {
+                let c = &if k < n { Image { source: k as u32, s: [1.0, 1.0], t: [0.0, 0.0] } } else { images[k - n] };
                 let (px, py) = pos(c);
                 let v = if d == 0 { px } else { py };
                 match (self.sides[2 * d], self.sides[2 * d + 1]) {

@@ -153,22 +153,25 @@ fn reach2(poly: &[Vertex], xi: f64, yi: f64) -> f64 {
 /// The Voronoi cell of point `i` (spacing `h`) among all points, cut from its box, each
 /// edge labelled with the point across it: cut by the points of the grid cells around
 /// it, ring by ring, until the next ring lies beyond twice the cell's farthest corner.
+/// The order of the cuts (and so the round-off) depends on the positions alone: a
+/// restarted run, with no memory of earlier cells, cuts them the same way.
 fn voronoi(i: usize, grid: &CellGrid, pts: CutPoints, h: f64, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>) {
     let (px, py) = (pts.x, pts.y);
     let (xi, yi) = (px[i], py[i]);
     start_box(xi, yi, h, poly);
     let mut far = reach2(poly, xi, yi);
-    for k in 0.. {
-        let inside = grid.for_each_in_ring(xi, yi, k, |j| {
-            let (dx, dy) = (px[j as usize] - xi, py[j as usize] - yi);
-            let d2 = dx * dx + dy * dy;
-            if d2 > 0.0 && d2 <= far {
-                let d = d2.sqrt();
-                if clip(poly, xi + 0.5 * dx, yi + 0.5 * dy, dx / d, dy / d, j, scratch) {
-                    far = reach2(poly, xi, yi);
-                }
+    let mut cut_by = |j: u32, far: &mut f64| {
+        let (dx, dy) = (px[j as usize] - xi, py[j as usize] - yi);
+        let d2 = dx * dx + dy * dy;
+        if d2 > 0.0 && d2 <= *far {
+            let d = d2.sqrt();
+            if clip(poly, xi + 0.5 * dx, yi + 0.5 * dy, dx / d, dy / d, j, scratch) {
+                *far = reach2(poly, xi, yi);
             }
-        });
+        }
+    };
+    for k in 0.. {
+        let inside = grid.for_each_in_ring(xi, yi, k, |j| cut_by(j, &mut far));
         let beyond = k as f64 * grid.cell_size();
         if !inside || beyond * beyond >= far {
             return;
@@ -176,15 +179,21 @@ fn voronoi(i: usize, grid: &CellGrid, pts: CutPoints, h: f64, poly: &mut Vec<Ver
     }
 }
 
-/// The clip list of point `i` from its Voronoi cell: the points across its edges of
-/// positive length, nearest first (ties by index), so that a full list keeps the
-/// nearest faces.
-fn clip_list(i: usize, poly: &[Vertex], pts: CutPoints, found: &mut Vec<(f64, u32)>, slots: &mut [u32]) -> u32 {
+/// Edges shorter than this many spacings are round-off (where four points are
+/// cocircular, as on every lattice): their points are not Voronoi neighbours.
+const ROUND_OFF_EDGE: f64 = 1e-9;
+
+/// The clip list of point `i` (spacing `h`) from its Voronoi cell: the points across its
+/// edges, nearest first (ties by index), so that a full list keeps the nearest faces.
+/// Round-off edges are left out, so that the list (and the disc drawn from it) does not
+/// depend on the order the cell was cut in.
+fn clip_list(i: usize, h: f64, poly: &[Vertex], pts: CutPoints, found: &mut Vec<(f64, u32)>, slots: &mut [u32]) -> u32 {
     found.clear();
     let m = poly.len();
+    let shortest2 = (ROUND_OFF_EDGE * h).powi(2);
     for e in 0..m {
         let (p, q) = (poly[e], poly[(e + 1) % m]);
-        if p.edge != VACUUM && (q.x != p.x || q.y != p.y) {
+        if p.edge != VACUUM && (q.x - p.x).powi(2) + (q.y - p.y).powi(2) > shortest2 {
             let j = p.edge as usize;
             found.push(((pts.x[j] - pts.x[i]).powi(2) + (pts.y[j] - pts.y[i]).powi(2), p.edge));
         }
@@ -233,6 +242,23 @@ fn finish_outline(i: usize, clips: &[u32], pts: CutPoints, h: f64, poly: &mut Ve
             let theta = (k as f64 + 0.5) * std::f64::consts::TAU / DISC_SIDES as f64;
             let (ny, nx) = theta.sin_cos();
             clip(poly, xi + radius * nx, yi + radius * ny, nx, ny, VACUUM, scratch);
+        }
+    }
+    join_split_edges(poly);
+}
+
+/// Joins consecutive edges across the same point into one: they lie on one bisector, and
+/// a cut through a corner (where four points are cocircular, as on every lattice) can
+/// leave a vertex in the middle of it. Left split, the face would be two faces on this
+/// side and one on the other, which [`Cells::share_faces`] cannot pair.
+fn join_split_edges(poly: &mut Vec<Vertex>) {
+    let mut k = 0;
+    while poly.len() > 3 && k < poly.len() {
+        let prev = (k + poly.len() - 1) % poly.len();
+        if poly[k].edge != VACUUM && poly[prev].edge == poly[k].edge {
+            poly.remove(k);
+        } else {
+            k += 1;
         }
     }
 }
@@ -372,7 +398,7 @@ impl Cells {
                         let i = b * BLOCK + k;
                         let slots = &mut slots[k * MAX_CLIP..(k + 1) * MAX_CLIP];
                         voronoi(i, grid, pts, h[i], poly, scratch);
-                        clip_count[k] = clip_list(i, poly, pts, found, slots);
+                        clip_count[k] = clip_list(i, h[i], poly, pts, found, slots);
                         finish_outline(i, &slots[..clip_count[k] as usize], pts, h[i], poly, scratch);
                         let out = (&mut area[k], &mut volume[k], &mut count[k], &mut *faces);
                         measure(i, poly, pts, axisymmetric, out, (&mut cx[k], &mut cy[k]));

@@ -14,6 +14,7 @@ pub mod fragments;
 pub mod geometry;
 pub mod material;
 pub mod neighbours;
+pub mod order;
 pub mod particles;
 pub mod physics;
 pub mod simulation;

@@ -163,8 +163,9 @@ impl CellGrid {
         self.start.clear();
         self.start.resize(ncell + 1, 0);
         let mut cell_of = std::mem::take(&mut self.cell_of);
-        cell_of.clear();
-        cell_of.extend((0..n).map(|k| self.cell_index(px[k], py[k]) as u32));
+        cell_of.resize(n, 0);
+        let this = &*self;
+        cell_of.par_iter_mut().enumerate().for_each(|(k, c)| *c = this.cell_index(px[k], py[k]) as u32);
         for &c in &cell_of {
             self.start[c as usize + 1] += 1;
         }

@@ -63,6 +63,17 @@ macro_rules! scalar_fields {
             fn clone_scalars_from(&mut self, src: &Particles) {
                 $(self.$f.clone_from(&src.$f);)*
             }
+
+            /// Puts the particles in the order `order` (a permutation of the indices).
+            pub fn permute(&mut self, order: &[u32]) {
+                fn gather<T: Copy>(v: &mut Vec<T>, order: &[u32]) {
+                    *v = order.iter().map(|&k| v[k as usize]).collect();
+                }
+                gather(&mut self.id, order);
+                gather(&mut self.material, order);
+                gather(&mut self.body, order);
+                $(gather(&mut self.$f, order);)*
+            }
         }
     };
 }
@@ -251,6 +262,20 @@ mod tests {
             h: 0.1,
             ..Default::default()
         }
+    }
+
+    #[test]
+    fn permute_moves_every_field_together() {
+        let mut p = Particles::default();
+        for k in 0..4 {
+            p.push(ParticleInit { e: 10.0 * k as f64, light: k as f64, body: k, ..init(k as f64) });
+        }
+        p.permute(&[2, 0, 3, 1]);
+        assert_eq!(p.x, vec![2.0, 0.0, 3.0, 1.0]);
+        assert_eq!(p.id, vec![2, 0, 3, 1]);
+        assert_eq!(p.body, vec![2, 0, 3, 1]);
+        assert_eq!(p.e, vec![20.0, 0.0, 30.0, 10.0]);
+        assert_eq!(p.light, vec![2.0, 0.0, 3.0, 1.0]);
     }
 
     #[test]

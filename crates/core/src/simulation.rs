@@ -99,6 +99,9 @@ pub struct Numerics {
     /// added counted in [`Simulation::floor_energy`] (the time step's energy limit is then
     /// off: the floor does its work).
     pub gas_energy_floor: FloorRule,
+    /// The particles are put in Morton order ([`crate::order`]) every this many steps
+    /// (0: never), so that neighbours stay near in memory as they move.
+    pub reorder_every: u64,
 }
 
 /// See [`Numerics::gas_energy_floor`].
@@ -128,6 +131,7 @@ impl Default for Numerics {
             second_order: true,
             cloud: CloudRules::default(),
             gas_energy_floor: FloorRule::Stop,
+            reorder_every: 20,
         }
     }
 }
@@ -600,6 +604,10 @@ impl Simulation {
         self.domain.reflect(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
         self.domain.keep_off_axis(&mut p.x, &mut p.vx, &p.h);
         self.domain.enforce(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
+        if self.numerics.reorder_every > 0 && (self.step + 1) % self.numerics.reorder_every == 0 {
+            let order = crate::order::morton_order(&p.x, &p.y, &p.id);
+            p.permute(&order);
+        }
         lap(&mut self.times.integrate, start);
         self.end_of_step_cells();
         let start = Instant::now();

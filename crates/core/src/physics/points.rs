@@ -5,6 +5,7 @@
 use crate::boundary::Image;
 use crate::material::Material;
 use crate::particles::Particles;
+use rayon::prelude::*;
 
 #[derive(Clone, Debug, Default)]
 pub struct Points {
@@ -101,10 +102,10 @@ impl Points {
         let gas = |m: u16| materials[m as usize].is_gas();
         self.gas.extend(parts.material.iter().map(|&m| gas(m)));
         self.gas.extend(self.images.iter().map(|im| gas(parts.material[im.source as usize])));
-        for i in 0..n {
-            self.shock_slope[i] = materials[parts.material[i] as usize].eos.shock_slope();
-            self.cs[i] = if parts.shear[i] > 0.0 { (parts.shear[i] / parts.rho[i]).sqrt() } else { 0.0 };
-        }
+        (&mut self.shock_slope[..n], &mut self.cs[..n]).into_par_iter().enumerate().for_each(|(i, (slope, cs))| {
+            *slope = materials[parts.material[i] as usize].eos.shock_slope();
+            *cs = if parts.shear[i] > 0.0 { (parts.shear[i] / parts.rho[i]).sqrt() } else { 0.0 };
+        });
         for (k, im) in self.images.iter().enumerate() {
             let s = im.source as usize;
             self.vx[n + k] = im.s[0] * parts.vx[s];
