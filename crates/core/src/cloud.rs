@@ -29,6 +29,7 @@
 
 use crate::neighbours::NeighbourList;
 use crate::particles::{ParticleInit, Particles};
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -127,15 +128,35 @@ pub fn maintain(
     fraction_behind: impl Fn(usize, f64, f64, f64) -> f64,
 ) {
     let n = p.len();
-    let mut touched = vec![false; n];
-    let mut remove = vec![false; n];
+    let f = rules.merge_fraction;
+    let detached = |i: usize| rules.remove_detached && 8 - list.empty_sectors[i].count_ones() <= 2;
+    // i and j, a distance d apart, are too close. Approaching: the two halves of a fresh
+    // split (same velocity) are left alone.
+    let crowded = |p: &Particles, i: usize, j: usize, d: f64| {
+        let approaching = (p.x[j] - p.x[i]) * (p.vx[j] - p.vx[i]) + (p.y[j] - p.y[i]) * (p.vy[j] - p.vy[i]) < 0.0;
+        f > 0.0 && ((d < f * p.h[i].min(p.h[j]) && approaching) || (!gas[i] && d < f * p.h0[i].min(p.h0[j])))
+    };
+    // The particles that could merge at all (in parallel): the merging below, in index
+    // order, looks at these alone, and a particle none of whose neighbours is crowded
+    // would not merge with whichever of them is nearest.
+    let candidates: Vec<usize> = (0..n)
+        .into_par_iter()
+        .filter(|&i| {
+            detached(i)
+                || list.of(i).iter().map(|&j| j as usize).any(|j| {
+                    j < n
+                        && p.body[j] == p.body[i]
+                        && crowded(p, i, j, ((p.x[j] - p.x[i]).powi(2) + (p.y[j] - p.y[i]).powi(2)).sqrt())
+                })
+        })
+        .collect();
+    let mut touched = vec![false; if candidates.is_empty() { 0 } else { n }];
+    let mut remove = touched.clone();
     let mut changed = false;
-    for i in 0..n {
+    for i in candidates {
         if touched[i] {
             continue;
         }
-        let sectors = 8 - list.empty_sectors[i].count_ones();
-        let detached = rules.remove_detached && sectors <= 2;
         let mut nearest: Option<(f64, usize)> = None;
         for &j in list.of(i) {
             let j = j as usize;
@@ -148,12 +169,7 @@ pub fn maintain(
             }
         }
         let Some((d, j)) = nearest else { continue };
-        // Approaching: the two halves of a fresh split (same velocity) are left alone.
-        let approaching = (p.x[j] - p.x[i]) * (p.vx[j] - p.vx[i]) + (p.y[j] - p.y[i]) * (p.vy[j] - p.vy[i]) < 0.0;
-        let f = rules.merge_fraction;
-        let crowded =
-            f > 0.0 && ((d < f * p.h[i].min(p.h[j]) && approaching) || (!gas[i] && d < f * p.h0[i].min(p.h0[j])));
-        if crowded || detached {
+        if crowded(p, i, j, d) || detached(i) {
             let q = merged(p.get(j), p.get(i));
             let h0 = (p.h0[i].powi(2) + p.h0[j].powi(2)).sqrt();
             p.set(j, q);
