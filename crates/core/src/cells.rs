@@ -156,25 +156,28 @@ fn reach2(poly: &[Vertex], xi: f64, yi: f64) -> f64 {
 /// The order of the cuts (and so the round-off) depends on the positions alone: a
 /// restarted run, with no memory of earlier cells, cuts them the same way.
 fn voronoi(i: usize, grid: &CellGrid, pts: CutPoints, h: f64, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>) {
-    let (px, py) = (pts.x, pts.y);
-    let (xi, yi) = (px[i], py[i]);
+    let (xi, yi) = (pts.x[i], pts.y[i]);
     start_box(xi, yi, h, poly);
     let mut far = reach2(poly, xi, yi);
-    let mut cut_by = |j: u32, far: &mut f64| {
-        let (dx, dy) = (px[j as usize] - xi, py[j as usize] - yi);
-        let d2 = dx * dx + dy * dy;
-        if d2 > 0.0 && d2 <= *far {
-            let d = d2.sqrt();
-            if clip(poly, xi + 0.5 * dx, yi + 0.5 * dy, dx / d, dy / d, j, scratch) {
-                *far = reach2(poly, xi, yi);
-            }
-        }
-    };
     for k in 0.. {
-        let inside = grid.for_each_in_ring(xi, yi, k, |j| cut_by(j, &mut far));
+        let inside = grid.for_each_in_ring(xi, yi, k, |j| cut_by(i, j, pts, &mut far, poly, scratch));
         let beyond = k as f64 * grid.cell_size();
         if !inside || beyond * beyond >= far {
             return;
+        }
+    }
+}
+
+/// Cuts point `i`'s cell `poly` by its bisector with point `j`, if `j` lies within
+/// `far` (the cell's [`reach2`], kept up to date).
+fn cut_by(i: usize, j: u32, pts: CutPoints, far: &mut f64, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>) {
+    let (xi, yi) = (pts.x[i], pts.y[i]);
+    let (dx, dy) = (pts.x[j as usize] - xi, pts.y[j as usize] - yi);
+    let d2 = dx * dx + dy * dy;
+    if d2 > 0.0 && d2 <= *far {
+        let d = d2.sqrt();
+        if clip(poly, xi + 0.5 * dx, yi + 0.5 * dy, dx / d, dy / d, j, scratch) {
+            *far = reach2(poly, xi, yi);
         }
     }
 }
@@ -210,15 +213,10 @@ fn clip_list(i: usize, h: f64, poly: &[Vertex], pts: CutPoints, found: &mut Vec<
 /// The outline of particle `i`'s cell (spacing `h`) from its clip list, into `poly`:
 /// the box cut by the clip list, then [`finish_outline`].
 fn outline(i: usize, list: &NeighbourList, pts: CutPoints, h: f64, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>) {
-    let (px, py) = (pts.x, pts.y);
-    let (xi, yi) = (px[i], py[i]);
-    start_box(xi, yi, h, poly);
+    start_box(pts.x[i], pts.y[i], h, poly);
+    let mut far = reach2(poly, pts.x[i], pts.y[i]);
     for &j in list.clip_of(i) {
-        let (dx, dy) = (px[j as usize] - xi, py[j as usize] - yi);
-        let d = (dx * dx + dy * dy).sqrt();
-        if d * d <= reach2(poly, xi, yi) {
-            clip(poly, xi + 0.5 * dx, yi + 0.5 * dy, dx / d, dy / d, j, scratch);
-        }
+        cut_by(i, j, pts, &mut far, poly, scratch);
     }
     finish_outline(i, list.clip_of(i), pts, h, poly, scratch);
 }

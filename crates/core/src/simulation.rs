@@ -54,7 +54,8 @@ pub struct PhaseTimes {
     pub rates: f64,
     /// Time-step choice, predictor and corrector, relaxation, cracks, sides, health.
     pub integrate: f64,
-    /// Merging, insertion and removal (and the rebuild after them).
+    /// Merging, insertion and removal (the rebuild after them counts as neighbours
+    /// and cells).
     pub upkeep: f64,
 }
 
@@ -461,13 +462,15 @@ impl Simulation {
     /// them from these (a restart, whose workspace is empty, then searches with the
     /// same radii as the uninterrupted run).
     fn end_of_step_cells(&mut self) {
-        self.build_neighbours();
-        self.build_cells();
+        self.rebuild();
         self.from_cells(false);
-        self.remember_built();
     }
 
-    fn remember_built(&mut self) {
+    /// Images, neighbours and cells at the current positions, remembered with the
+    /// positions and spacings they were built for.
+    fn rebuild(&mut self) {
+        self.build_neighbours();
+        self.build_cells();
         let (p, b) = (&self.particles, &mut self.work.built);
         b.0.clone_from(&p.x);
         b.1.clone_from(&p.y);
@@ -534,8 +537,7 @@ impl Simulation {
     /// Advances by one step, landing exactly on `t_stop` if it comes first.
     pub fn step(&mut self, t_stop: f64) -> Result<StepReport, SimError> {
         if !self.cells_current() {
-            self.build_neighbours();
-            self.build_cells();
+            self.rebuild();
         }
         self.evaluate(false, self.time);
         let start = Instant::now();
@@ -629,7 +631,8 @@ impl Simulation {
         let pts = CutPoints { x: &w.cut_x, y: &w.cut_y, solid: w.points.len() };
         let behind = |i, h, ex, ey| cells::fraction_behind(i, &w.list, pts, h, rz, (ex, ey));
         cloud::maintain(&mut self.particles, &w.list, &self.numerics.cloud, &mut self.cloud_counts, &w.gas, behind);
-        if self.particles.len() != before {
+        let changed = self.particles.len() != before;
+        if changed {
             // A particle split beside a wall or the axis may have put a half across it.
             let p = &mut self.particles;
             self.domain.enforce(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
@@ -637,12 +640,10 @@ impl Simulation {
             // cells with the particles, for what is read between steps (fragments) and
             // for the next step. Densities and spacings wait for the next step's start.
             self.update_eos();
-            lap(&mut self.times.upkeep, start);
-            self.build_neighbours();
-            self.build_cells();
-            self.remember_built();
-        } else {
-            lap(&mut self.times.upkeep, start);
+        }
+        lap(&mut self.times.upkeep, start);
+        if changed {
+            self.rebuild();
         }
         Ok(StepReport { step: self.step, time: self.time, dt: choice })
     }
