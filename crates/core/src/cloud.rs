@@ -79,6 +79,14 @@ pub fn merged(a: ParticleInit, b: ParticleInit) -> ParticleInit {
         ductile: (a.mass * a.ductile + b.mass * b.ductile) / m,
         burn: (a.mass * a.burn + b.mass * b.burn) / m,
         light: a.light.min(b.light),
+        // The undisturbed volumes add, as the present ones do.
+        rest_rho: if a.rest_rho > 0.0 && b.rest_rho > 0.0 {
+            m / (a.mass / a.rest_rho + b.mass / b.rest_rho)
+        } else {
+            a.rest_rho
+        },
+        rest_p: (a.mass * a.rest_p + b.mass * b.rest_p) / m,
+        rest_gamma: (a.mass * a.rest_gamma + b.mass * b.rest_gamma) / m,
     }
 }
 

@@ -9,7 +9,9 @@
 //! also the stress deviator `S_xx, S_yy, S_xy, S_θθ` (Pa; θθ the hoop component in RZ,
 //! the out-of-plane one in planar strain), the equivalent plastic strain ε^p, the specific crack volume V_C (m³/kg) and the ductile damage D that lowers its threshold, the shear
 //! modulus μ (Pa) and the temperature T (K); explosives their burn fraction F and
-//! lighting time (s, +∞ where no detonator reaches), [`crate::burn`].
+//! lighting time (s, +∞ where no detonator reaches), [`crate::burn`]; a planet's
+//! particles their undisturbed density, pressure and Grüneisen parameter (the
+//! Murnaghan EOS's reference state, [`crate::eos::Eos::with_rest_state`]).
 //!
 //! Fields are added in one place: the list in [`Particles::scalar_fields_mut`] drives
 //! copying, removal and reordering, so a new field (stress, crack volume, B_φ, T_e, …)
@@ -49,6 +51,15 @@ pub struct Particles {
     /// (s), [`crate::burn`].
     pub burn: Vec<f64>,
     pub light: Vec<f64>,
+    /// Undisturbed density (kg/m³; 0: the material's own), pressure (Pa) and
+    /// Grüneisen parameter of a planet's particle, fixed at its original radius.
+    /// Checkpoints written before these fields load them empty, then filled with 0.
+    #[serde(default)]
+    pub rest_rho: Vec<f64>,
+    #[serde(default)]
+    pub rest_p: Vec<f64>,
+    #[serde(default)]
+    pub rest_gamma: Vec<f64>,
     /// Next id to hand out on insertion.
     pub next_id: u64,
 }
@@ -103,6 +114,9 @@ scalar_fields!(
     temperature,
     burn,
     light,
+    rest_rho,
+    rest_p,
+    rest_gamma,
 );
 
 /// Field by field, so that `clone_from` reuses the arrays it overwrites (the step
@@ -143,6 +157,10 @@ pub struct ParticleInit {
     pub ductile: f64,
     pub burn: f64,
     pub light: f64,
+    /// Undisturbed density, pressure and Grüneisen parameter (0 for none).
+    pub rest_rho: f64,
+    pub rest_p: f64,
+    pub rest_gamma: f64,
 }
 
 impl Particles {
@@ -182,6 +200,9 @@ impl Particles {
         self.temperature.push(0.0);
         self.burn.push(q.burn);
         self.light.push(q.light);
+        self.rest_rho.push(q.rest_rho);
+        self.rest_p.push(q.rest_p);
+        self.rest_gamma.push(q.rest_gamma);
     }
 
     pub fn get(&self, i: usize) -> ParticleInit {
@@ -202,6 +223,9 @@ impl Particles {
             ductile: self.ductile[i],
             burn: self.burn[i],
             light: self.light[i],
+            rest_rho: self.rest_rho[i],
+            rest_p: self.rest_p[i],
+            rest_gamma: self.rest_gamma[i],
         }
     }
 
@@ -223,6 +247,9 @@ impl Particles {
         self.ductile[i] = q.ductile;
         self.burn[i] = q.burn;
         self.light[i] = q.light;
+        self.rest_rho[i] = q.rest_rho;
+        self.rest_p[i] = q.rest_p;
+        self.rest_gamma[i] = q.rest_gamma;
     }
 
     /// Removes the particles whose `remove` flag is set, keeping the order of the rest
@@ -243,6 +270,14 @@ impl Particles {
         keep(&mut self.body, remove);
         for f in self.scalar_fields_mut() {
             keep(f, remove);
+        }
+    }
+
+    /// Fills the undisturbed state of a checkpoint written before it existed (none).
+    pub fn fill_rest_state(&mut self) {
+        let n = self.len();
+        for f in [&mut self.rest_rho, &mut self.rest_p, &mut self.rest_gamma] {
+            f.resize(n, 0.0);
         }
     }
 

@@ -361,7 +361,8 @@ impl Simulation {
     }
 
     /// A simulation that continues from a checkpoint bit for bit.
-    pub fn restart(c: Checkpoint) -> Self {
+    pub fn restart(mut c: Checkpoint) -> Self {
+        c.particles.fill_rest_state();
         Simulation {
             geometry: c.geometry,
             domain: c.domain,
@@ -387,20 +388,23 @@ impl Simulation {
     pub fn update_eos(&mut self) {
         let p = &mut self.particles;
         let mats = &self.materials;
+        let rest = (&p.rest_rho, &p.rest_p, &p.rest_gamma);
         (&mut p.p, &mut p.c, &mut p.shear, &mut p.temperature, &p.rho, &p.e, &p.eps_p, &p.crack, &p.material)
             .into_par_iter()
             .zip(&p.burn)
-            .for_each(|((p, c, shear, temperature, &rho, &e, &eps_p, &crack, &m), &burn)| {
+            .zip(rest)
+            .for_each(|(((p, c, shear, temperature, &rho, &e, &eps_p, &crack, &m), &burn), (&r0, &p0, &g0))| {
                 let mat = &mats[m as usize];
+                let eos = mat.eos.with_rest_state(r0, p0, g0);
                 // The EOS and the strength read the solid between the cracks.
                 let (rho_s, f) = mat.cracked(rho, crack);
-                *p = mat.burnt(burn) * mat.eos.pressure(rho_s, e);
+                *p = mat.burnt(burn) * eos.pressure(rho_s, e);
                 *temperature = mat.temperature(e);
-                let cb = mat.eos.sound_speed(rho_s, e);
+                let cb = eos.sound_speed(rho_s, e);
                 *shear = if mat.strength.is_none() {
                     0.0
                 } else {
-                    let eta = mat.eos.reference_density().map_or(1.0, |rho0| rho_s / rho0);
+                    let eta = eos.reference_density().map_or(1.0, |rho0| rho_s / rho0);
                     f * mat.strength.shear_modulus(&LocalState {
                         eta,
                         pressure: *p,
@@ -877,7 +881,8 @@ fn relax_stress(out: &mut Particles, start: &Particles, materials: &[Material], 
             }
             // Cracks degrade the yield stress and viscosity as they do μ (25).
             let (rho_s, f) = mat.cracked(start.rho[i], start.crack[i]);
-            let eta = mat.eos.reference_density().map_or(1.0, |rho0| rho_s / rho0);
+            let eos = mat.eos.with_rest_state(start.rest_rho[i], start.rest_p[i], start.rest_gamma[i]);
+            let eta = eos.reference_density().map_or(1.0, |rho0| rho_s / rho0);
             let state = LocalState {
                 eta,
                 pressure: start.p[i],
@@ -918,9 +923,9 @@ fn grow_cracks(out: &mut Particles, start: &Particles, materials: &[Material], d
         |(i, (crack, &rho, &e, &d, &m))| {
             let mat = &materials[m as usize];
             if let Some(cr) = &mat.cracks {
-                *crack = cr.advance(start.crack[i], d, dt, 1.0 / rho, |vc| {
-                    mat.eos.pressure(damage::solid_density(rho, vc), e)
-                });
+                let eos = mat.eos.with_rest_state(start.rest_rho[i], start.rest_p[i], start.rest_gamma[i]);
+                *crack =
+                    cr.advance(start.crack[i], d, dt, 1.0 / rho, |vc| eos.pressure(damage::solid_density(rho, vc), e));
             }
         },
     );

@@ -1,18 +1,20 @@
 //! Equations of state: pointwise functions of density and specific internal energy.
 //!
 //! Nothing here knows about particles or neighbours. Each model is one file; [`Eos`]
-//! dispatches. Later models (Murnaghan) are added as variants beside these.
+//! dispatches. A planet's particles carry their own undisturbed state, which
+//! [`Eos::with_rest_state`] puts into the Murnaghan EOS they share.
 
 pub mod ideal_gas;
 pub mod isenberg_schuster;
 pub mod jwl;
 pub mod mie_gruneisen;
+pub mod murnaghan;
 pub mod polynomial;
 pub mod tillotson;
 
 use serde::{Deserialize, Serialize};
 
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case")]
 pub enum Eos {
     /// `p = (γ−1) ρ E` (spec §2).
@@ -43,6 +45,17 @@ pub enum Eos {
         e_iv: f64,
         e_cv: f64,
     },
+    /// Murnaghan with a Grüneisen term, for the Earth (spec §4b, (51)–(53)): the
+    /// undisturbed density ρ0 (kg/m³) and pressure p0 (Pa, 0 unless given), K00 (Pa),
+    /// K0', γ. A body laid as a planet gives each particle its own ρ0, p0 and γ.
+    Murnaghan {
+        rho0: f64,
+        #[serde(default)]
+        p0: f64,
+        k00: f64,
+        k0_prime: f64,
+        gamma: f64,
+    },
 }
 
 impl Eos {
@@ -52,6 +65,26 @@ impl Eos {
                 Some(tillotson::Tillotson { rho0, a, b, big_a, big_b, alpha, beta, e0, e_iv, e_cv })
             }
             _ => None,
+        }
+    }
+
+    fn murnaghan(&self) -> Option<murnaghan::Murnaghan> {
+        match *self {
+            Eos::Murnaghan { rho0, p0, k00, k0_prime, gamma } => {
+                Some(murnaghan::Murnaghan { rho0, p0, k00, k0_prime, gamma })
+            }
+            _ => None,
+        }
+    }
+
+    /// The EOS of a particle whose undisturbed state is `rho0` (kg/m³), `p0` (Pa) and
+    /// Grüneisen parameter `gamma` ([`crate::particles::Particles::rest_rho`]): the
+    /// Murnaghan EOS with those in place of the material's; any other EOS, or a
+    /// particle without one (`rho0 = 0`), unchanged.
+    pub fn with_rest_state(&self, rho0: f64, p0: f64, gamma: f64) -> Eos {
+        match *self {
+            Eos::Murnaghan { k00, k0_prime, .. } if rho0 > 0.0 => Eos::Murnaghan { rho0, p0, k00, k0_prime, gamma },
+            eos => eos,
         }
     }
 
@@ -68,6 +101,7 @@ impl Eos {
                 isenberg_schuster::IsenbergSchuster { rho0, k_initial, k_max, mu_star, gamma }.pressure(rho, e)
             }
             Eos::Tillotson { .. } => self.tillotson().map_or(f64::NAN, |t| t.pressure(rho, e)),
+            Eos::Murnaghan { .. } => self.murnaghan().map_or(f64::NAN, |m| m.pressure(rho, e)),
         }
     }
 
@@ -84,6 +118,7 @@ impl Eos {
                 isenberg_schuster::IsenbergSchuster { rho0, k_initial, k_max, mu_star, gamma }.sound_speed(rho, e)
             }
             Eos::Tillotson { .. } => self.tillotson().map_or(f64::NAN, |t| t.sound_speed(rho, e)),
+            Eos::Murnaghan { .. } => self.murnaghan().map_or(f64::NAN, |m| m.sound_speed(rho, e)),
         }
     }
 
@@ -100,6 +135,7 @@ impl Eos {
                 isenberg_schuster::IsenbergSchuster { rho0, k_initial, k_max, mu_star, gamma }.energy(rho, p)
             }
             Eos::Tillotson { .. } => self.tillotson().map_or(f64::NAN, |t| t.energy(rho, p)),
+            Eos::Murnaghan { .. } => self.murnaghan().map_or(f64::NAN, |m| m.energy(rho, p)),
         }
     }
 
@@ -124,6 +160,7 @@ impl Eos {
             }
             // (1 + K')/4 with K' = 1 + 2B/A at rest.
             Eos::Tillotson { big_a, big_b, .. } => 0.5 * (1.0 + big_b / big_a),
+            Eos::Murnaghan { .. } => self.murnaghan().map_or(f64::NAN, |m| m.shock_slope()),
         }
     }
 
@@ -132,8 +169,9 @@ impl Eos {
     /// business).
     pub fn min_pressure(&self) -> f64 {
         match *self {
-            // A liquid cavitates rather than pulls.
-            Eos::IdealGas { .. } | Eos::Jwl { .. } | Eos::Tillotson { .. } => 0.0,
+            // A liquid cavitates rather than pulls; so does the strengthless rock of a
+            // planet.
+            Eos::IdealGas { .. } | Eos::Jwl { .. } | Eos::Tillotson { .. } | Eos::Murnaghan { .. } => 0.0,
             Eos::MieGruneisen { .. } | Eos::Polynomial { .. } | Eos::IsenbergSchuster { .. } => f64::NEG_INFINITY,
         }
     }
@@ -148,7 +186,8 @@ impl Eos {
             Eos::MieGruneisen { .. }
             | Eos::Polynomial { .. }
             | Eos::IsenbergSchuster { .. }
-            | Eos::Tillotson { .. } => f64::NEG_INFINITY,
+            | Eos::Tillotson { .. }
+            | Eos::Murnaghan { .. } => f64::NEG_INFINITY,
         }
     }
 
@@ -160,7 +199,8 @@ impl Eos {
             Eos::MieGruneisen { rho0, .. }
             | Eos::Polynomial { rho0, .. }
             | Eos::IsenbergSchuster { rho0, .. }
-            | Eos::Tillotson { rho0, .. } => Some(rho0),
+            | Eos::Tillotson { rho0, .. }
+            | Eos::Murnaghan { rho0, .. } => Some(rho0),
         }
     }
 
@@ -217,6 +257,13 @@ impl Eos {
                     return Err(format!("e_cv must be a number > e_iv ({e_iv}), got {e_cv}"));
                 }
                 Ok(())
+            }
+            Eos::Murnaghan { rho0, p0, k00, k0_prime, gamma } => {
+                positive("rho0", rho0)?;
+                not_negative("p0", p0)?;
+                positive("k00", k00)?;
+                positive("k0_prime", k0_prime)?;
+                positive("gamma", gamma)
             }
         }
     }

@@ -101,6 +101,7 @@ pub fn eos_kind(eos: &Eos) -> &'static str {
         Eos::Jwl { .. } => "jwl",
         Eos::IsenbergSchuster { .. } => "isenberg_schuster",
         Eos::Tillotson { .. } => "tillotson",
+        Eos::Murnaghan { .. } => "murnaghan",
     }
 }
 
