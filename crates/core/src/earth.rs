@@ -9,7 +9,14 @@
 //!
 //! `m0` is integrated exactly on each linear piece; `p0` by Gauss–Legendre quadrature
 //! (8 nodes per piece, each piece cut to at most 20 km). Radii in m, densities in
-//! kg/m³, masses in kg, pressures in Pa; `G` of [`crate::gravity::G`].
+//! kg/m³, masses in kg, pressures in Pa, speeds in m/s; `G` of [`crate::gravity::G`].
+//!
+//! The Grüneisen parameter γ(R) of the Murnaghan EOS (seed (51)) follows Stacey's
+//! (1977) method: the Vashchenko–Zubarev ratio `γ = (K'/2 − 5/6 + 2p/(9K)) /
+//! (1 − 4p/(3K))` from PREM's adiabatic modulus `K = ρ (v_p² − 4v_s²/3)` and its
+//! pressure derivative within each layer. Stacey's own table was not found; the
+//! values ([`GRUNEISEN`]) are that formula applied to PREM [L], and agree with Irvine &
+//! Stacey's (1975) 0.8–1.0 in the mantle and 1.4 in the outer core [M].
 
 use crate::gravity::G;
 use std::f64::consts::PI;
@@ -25,6 +32,60 @@ pub struct Earth {
     density: Vec<f64>,
     mass: Vec<f64>,
     pressure: Vec<f64>,
+    /// PREM's compressional speed (m/s) at the rows; empty for a profile without one.
+    vp: Vec<f64>,
+}
+
+/// γ(R): (radius in m, γ), linear between nodes, two nodes at one radius for a jump.
+/// Vashchenko–Zubarev on PREM at the sampled radii; held through the inner core (where
+/// PREM's K' gives an incredible 0.6; the literature's 1.3–1.5), through D″ and the
+/// top of the outer core, and through the crust and the top 300 km of the mantle; the
+/// transition zone (400–670 km, phase changes) is bridged linearly [L].
+pub const GRUNEISEN: [(f64, f64); 16] = [
+    (0.0, 1.40),
+    (1.2215e6, 1.40),
+    (1.2215e6, 1.31),
+    (1.871e6, 1.31),
+    (2.371e6, 1.29),
+    (2.871e6, 1.35),
+    (3.371e6, 1.39),
+    (3.48e6, 1.39),
+    (3.48e6, 1.17),
+    (3.671e6, 1.17),
+    (3.871e6, 1.09),
+    (4.371e6, 1.00),
+    (4.871e6, 1.06),
+    (5.371e6, 1.19),
+    (5.571e6, 1.25),
+    (6.071e6, 0.90),
+];
+
+/// One row of [`travel_times`]: a surface-focus first P-type arrival.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TravelTime {
+    pub distance_deg: f64,
+    /// `P`, `Pdiff`, `PKiKP` or `PKIKP`.
+    pub phase: String,
+    /// PREM (TauP) and, where tabulated, ak135 (IASPEI) times (s).
+    pub prem: f64,
+    pub ak135: Option<f64>,
+}
+
+/// PREM's and ak135's surface-focus travel times, `crates/core/data/travel_times.csv`.
+pub fn travel_times() -> Vec<TravelTime> {
+    include_str!("../data/travel_times.csv")
+        .lines()
+        .skip(1)
+        .filter_map(|l| {
+            let f: Vec<&str> = l.split(',').map(str::trim).collect();
+            Some(TravelTime {
+                distance_deg: f.first()?.parse().ok()?,
+                phase: f.get(1)?.to_string(),
+                prem: f.get(2)?.parse().ok()?,
+                ak135: f.get(3).and_then(|v| v.parse().ok()),
+            })
+        })
+        .collect()
 }
 
 /// Gauss–Legendre nodes and weights on [0, 1], 8 points.
@@ -45,19 +106,20 @@ const PIECE: f64 = 20e3;
 impl Earth {
     /// PREM and its hydrostatic state.
     pub fn prem() -> Earth {
-        let mut rows: Vec<(f64, f64)> = PREM_CSV
+        let mut rows: Vec<(f64, f64, f64)> = PREM_CSV
             .lines()
             .skip(1)
             .filter_map(|l| {
                 let f: Vec<f64> = l.split(',').filter_map(|v| v.trim().parse().ok()).collect();
-                (f.len() >= 3).then(|| (1e3 * f[0], f[2]))
+                (f.len() >= 4).then(|| (1e3 * f[0], f[2], f[3]))
             })
             .collect();
         // The file runs from the surface down; from the centre out, a discontinuity's
         // two rows keep their order (below, then above).
         rows.reverse();
-        let (radius, density): (Vec<f64>, Vec<f64>) = rows.into_iter().unzip();
-        Earth::from_profile(radius, density)
+        let vp = rows.iter().map(|r| r.2).collect();
+        let (radius, density) = rows.into_iter().map(|r| (r.0, r.1)).unzip();
+        Earth { vp, ..Earth::from_profile(radius, density) }
     }
 
     /// The hydrostatic state of a density profile given at radii from 0 to the surface
@@ -68,7 +130,7 @@ impl Earth {
         for k in 1..n {
             mass[k] = mass[k - 1] + shell_mass(radius[k - 1], radius[k], density[k - 1], density[k]);
         }
-        let mut earth = Earth { radius, density, mass, pressure: vec![0.0; n] };
+        let mut earth = Earth { radius, density, mass, pressure: vec![0.0; n], vp: Vec::new() };
         for k in (0..n - 1).rev() {
             earth.pressure[k] = earth.pressure[k + 1] + earth.weight(k);
         }
@@ -140,8 +202,33 @@ impl Earth {
             density: vec![self.density_in(k, r), self.density[k + 1]],
             mass: vec![self.mass_inside(r), 0.0],
             pressure: vec![0.0, 0.0],
+            vp: Vec::new(),
         };
         self.pressure[k + 1] + top.weight(0)
+    }
+
+    /// PREM's compressional speed v_p (m/s) at radius r (m); NaN for a profile
+    /// without one.
+    pub fn p_wave_speed(&self, r: f64) -> f64 {
+        if self.vp.is_empty() {
+            return f64::NAN;
+        }
+        let k = self.piece(r);
+        let (r0, r1) = (self.radius[k], self.radius[k + 1]);
+        let f = if r1 > r0 { (r.clamp(0.0, self.surface_radius()) - r0) / (r1 - r0) } else { 0.0 };
+        self.vp[k] + f * (self.vp[k + 1] - self.vp[k])
+    }
+
+    /// The Grüneisen parameter γ(R) of [`GRUNEISEN`] at radius r (m) (the upper side
+    /// of a jump at r).
+    pub fn gruneisen(&self, r: f64) -> f64 {
+        let k = (0..GRUNEISEN.len() - 1).rev().find(|&k| GRUNEISEN[k].0 <= r).unwrap_or(0);
+        let ((r0, g0), (r1, g1)) = (GRUNEISEN[k], GRUNEISEN[(k + 1).min(GRUNEISEN.len() - 1)]);
+        if r1 > r0 && r < r1 {
+            g0 + (r - r0) / (r1 - r0) * (g1 - g0)
+        } else {
+            g1
+        }
     }
 
     /// Gravity g0(R) = G m0(R)/R² (m/s²).
@@ -187,6 +274,20 @@ mod tests {
         assert_eq!(e.pressure(6.371e6), 0.0);
         // The outer core's top is liquid iron: density just below the CMB.
         assert!((e.density(3.4799e6) - 9903.0).abs() < 5.0, "{}", e.density(3.4799e6));
+    }
+
+    #[test]
+    fn gruneisen_and_wave_speed_follow_their_tables() {
+        let e = Earth::prem();
+        assert_eq!(e.gruneisen(0.0), 1.40);
+        assert_eq!(e.gruneisen(3.48e6), 1.17, "the mantle side of the CMB");
+        assert_eq!(e.gruneisen(3.4799e6), 1.39);
+        assert!((e.gruneisen(4.621e6) - 1.03).abs() < 1e-12);
+        assert_eq!(e.gruneisen(6.371e6), 0.90);
+        // PREM's v_p at the centre, and on both sides of the inner-core boundary.
+        assert_eq!(e.p_wave_speed(0.0), 11262.20);
+        assert_eq!(e.p_wave_speed(1.2215e6), 10355.68, "the outer core's side");
+        assert!((e.p_wave_speed(1.2214e6) - 11028.27).abs() < 0.1);
     }
 
     #[test]

@@ -19,6 +19,7 @@ pub mod neighbours;
 pub mod order;
 pub mod particles;
 pub mod physics;
+pub mod rays;
 pub mod simulation;
 pub mod stencil;
 pub mod strength;
