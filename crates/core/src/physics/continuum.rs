@@ -287,10 +287,24 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                     // rigidly must not feel its surface as a shear) and the acoustic
                     // release of the particle's traction into vacuum:
                     // Δu_n = −σ_nn/(ρc), Δu_t = −σ_nt/(ρ c_s).
+                    // Under gravity the traction released is the one extrapolated
+                    // hydrostatically to the face, p + ρ g⃗·(x_f − x_i): a surface
+                    // particle carrying the weight of its own half-row does not expand.
+                    // Only as far as the particle's own pressure gradient agrees (the
+                    // minmod of the two): a body in free fall has no gradient, and its
+                    // faces must not feel gravity (a falling block would strain).
                     let (nx, ny, tx, ty) = (f.nx, f.ny, -f.ny, f.nx);
                     let (ex, ey) = (f.mx - xi, f.my - yi);
                     let (lx, ly) = (g[2][i] * ex + g[3][i] * ey, g[4][i] * ex + g[5][i] * ey);
-                    let snn = si[0] * nx * nx + si[1] * ny * ny + 2.0 * si[2] * nx * ny - pi;
+                    let weight = if pts.gravity[0].is_empty() {
+                        0.0
+                    } else {
+                        let hydrostatic = pts.rho[i] * (pts.gravity[0][i] * ex + pts.gravity[1][i] * ey);
+                        limited(hydrostatic, g[0][i] * ex + g[1][i] * ey)
+                    };
+                    // A liquid that cavitates carries no tension to release either.
+                    let released_p = (pi + weight).max(set.min_pressure[i]);
+                    let snn = si[0] * nx * nx + si[1] * ny * ny + 2.0 * si[2] * nx * ny - released_p;
                     let snt = (si[1] - si[0]) * nx * ny + si[2] * (nx * nx - ny * ny);
                     let zn = pts.rho[i] * pts.c[i];
                     let zs = pts.rho[i] * pts.cs[i];
