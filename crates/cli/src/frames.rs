@@ -5,7 +5,7 @@ use hefp_core::Simulation;
 use hefp_output::{Field, FieldData, Frame};
 
 /// Every field a run can write: (name, unit, description).
-pub const FIELDS: [(&str, &str, &str); 21] = [
+pub const FIELDS: [(&str, &str, &str); 23] = [
     ("rho", "kg/m^3", "density"),
     ("p", "Pa", "pressure"),
     ("e", "J/kg", "specific internal energy"),
@@ -27,6 +27,8 @@ pub const FIELDS: [(&str, &str, &str); 21] = [
     ("sqq", "Pa", "stress deviator S_θθ: hoop in RZ, out of plane in planar"),
     ("burn_fraction", "-", "burnt fraction F of an explosive (0 unreacted, 1 products; 1 for inert matter)"),
     ("light_time", "s", "when the detonation front reaches the particle (-1: never, or inert)"),
+    ("overpressure", "Pa", "pressure less the undisturbed p0 of a planet's particle (the pressure elsewhere)"),
+    ("radial_velocity", "m/s", "velocity away from the self-gravity's centre (from the origin without one)"),
 ];
 
 /// Derived per-particle arrays that are not stored in the particle state.
@@ -39,6 +41,8 @@ pub struct Derived {
     von_mises: Vec<f64>,
     burn: Vec<f64>,
     light: Vec<f64>,
+    overpressure: Vec<f64>,
+    radial_velocity: Vec<f64>,
 }
 
 impl Derived {
@@ -69,6 +73,24 @@ impl Derived {
                     }
                 })
                 .collect(),
+            overpressure: p.p.iter().zip(&p.rest_p).map(|(p, p0)| p - p0).collect(),
+            radial_velocity: {
+                let zc = match sim.gravity {
+                    Some(hefp_core::gravity::Gravity::SelfGravity { centre, .. }) => centre,
+                    _ => 0.0,
+                };
+                (0..p.len())
+                    .map(|i| {
+                        let (dx, dy) = (p.x[i], p.y[i] - zc);
+                        let r = dx.hypot(dy);
+                        if r > 0.0 {
+                            (p.vx[i] * dx + p.vy[i] * dy) / r
+                        } else {
+                            0.0
+                        }
+                    })
+                    .collect()
+            },
         }
     }
 }
@@ -103,6 +125,8 @@ pub fn frame<'a>(sim: &'a Simulation, d: &'a Derived, names: &[String]) -> Frame
             "sqq" => FieldData::Scalar(&p.sqq),
             "burn_fraction" => FieldData::Scalar(&d.burn),
             "light_time" => FieldData::Scalar(&d.light),
+            "overpressure" => FieldData::Scalar(&d.overpressure),
+            "radial_velocity" => FieldData::Scalar(&d.radial_velocity),
             _ => FieldData::Scalar(&d.id),
         };
         fields.push(Field { name, unit, data });

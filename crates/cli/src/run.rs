@@ -42,6 +42,7 @@ pub struct PictureSpec {
     pub log: bool,
     pub colormap: String,
     pub range: Option<(f64, f64)>,
+    pub arrows: Option<(f64, Option<f64>)>,
 }
 
 /// What to write and when.
@@ -149,6 +150,8 @@ impl Writer<'_> {
             opts.log_scale = pic.log;
             opts.colormap = pic.colormap.parse().map_err(|e| anyhow::anyhow!("{e}"))?;
             opts.range = pic.range;
+            opts.arrows =
+                pic.arrows.map(|(scale, spacing)| picture::Arrows { field: "velocity".into(), scale, spacing });
             opts.title = self.plan.name.clone();
             let png = self.dir.join("pictures").join(format!("{}_{:06}.png", pic.field, sim.step));
             picture::render_png(&png, &all, &opts).map_err(|e| anyhow::anyhow!("picture {}: {e}", png.display()))?;
@@ -232,6 +235,7 @@ impl RunPlan {
                     log: p.log,
                     colormap: p.colormap.clone(),
                     range: p.range,
+                    arrows: p.arrows,
                 })
                 .collect(),
             scenario_text: s.source.clone(),

@@ -24,6 +24,11 @@
 //! NaN values are drawn in [`NAN_COLOR`]; with a logarithmic scale values
 //! ≤ 0 get the lowest colour. [`Colormap::Qualitative`] colours integer
 //! values (material ids) by category, the same id always the same colour.
+//!
+//! With [`PictureOptions::arrows`], a vector field (the velocity) is drawn over the
+//! discs as black arrows from the particles, thinned to one per square of the given
+//! spacing (the particle nearest the square's centre), `scale` metres long per unit
+//! of the field and cut at three spacings.
 
 use std::f64::consts::SQRT_2;
 use std::path::Path;
@@ -203,6 +208,19 @@ pub struct PictureOptions {
     /// hexagonal) lattice without gaps, so bodies read as solid material;
     /// 1.0 draws the plain drawing radius.
     pub disc_scale: f64,
+    /// Arrows of a vector field over the discs; none when `None`.
+    pub arrows: Option<Arrows>,
+}
+
+/// Arrows of a vector field of the frame (such as `velocity`) drawn over the picture.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Arrows {
+    /// Name of a vector field of the frame.
+    pub field: String,
+    /// Arrow length per unit of the field (m per field unit: s for a velocity).
+    pub scale: f64,
+    /// One arrow per square of this side (m); `None`: a 40th of the view's width.
+    pub spacing: Option<f64>,
 }
 
 impl PictureOptions {
@@ -219,6 +237,7 @@ impl PictureOptions {
             range: None,
             view: None,
             disc_scale: SQRT_2,
+            arrows: None,
         }
     }
 }
@@ -538,6 +557,9 @@ fn render(frame: &Frame, opts: &PictureOptions) -> Result<(Vec<u8>, PlotGeometry
 
     let colors: Vec<[u8; 3]> = values.iter().map(|&v| scale.color(v)).collect();
     draw_discs(&mut canvas, &layout, view, &discs, &colors);
+    if let Some(arrows) = &opts.arrows {
+        draw_arrows(&mut canvas, &layout, view, frame, n, arrows)?;
+    }
     draw_color_bar(&mut canvas, &layout, &bar, &m);
 
     let axis = if frame.axisymmetric { ["r", "z"] } else { ["x", "y"] };
@@ -561,6 +583,87 @@ fn render(frame: &Frame, opts: &PictureOptions) -> Result<(Vec<u8>, PlotGeometry
     let geometry =
         PlotGeometry { width: opts.width, height: opts.height, plot: layout.plot, view, pixels_per_metre: layout.ppm };
     Ok((canvas.into_png()?, geometry))
+}
+
+/// The arrows of `arrows.field` (mirrored with the particles of an axisymmetric
+/// frame), one per square of the spacing: the particle nearest its centre, ties to
+/// the lower index, so the choice does not depend on the particles' order.
+fn draw_arrows(
+    canvas: &mut Canvas,
+    layout: &Layout,
+    view: [f64; 4],
+    frame: &Frame,
+    n: usize,
+    arrows: &Arrows,
+) -> Result<(), PictureError> {
+    let field = frame
+        .field(&arrows.field)
+        .ok_or_else(|| PictureError::Invalid(format!("the frame has no vector field {:?} for arrows", arrows.field)))?;
+    let FieldData::Vector(u, v) = field.data else {
+        return Err(PictureError::Invalid(format!("arrows need a vector field; {:?} is a scalar", arrows.field)));
+    };
+    let spacing = arrows.spacing.unwrap_or((view[1] - view[0]) / 40.0);
+    if !(spacing > 0.0 && spacing.is_finite() && arrows.scale > 0.0 && arrows.scale.is_finite()) {
+        return Err(PictureError::Invalid(format!(
+            "arrows need a positive spacing and scale, got {spacing} m and {}",
+            arrows.scale
+        )));
+    }
+    let mut chosen: std::collections::BTreeMap<(i64, i64), (f64, usize, f64)> = std::collections::BTreeMap::new();
+    for i in 0..n {
+        let mirrors: &[f64] = if frame.axisymmetric && frame.x[i] != 0.0 { &[1.0, -1.0] } else { &[1.0] };
+        for &side in mirrors {
+            let (x, y) = (side * frame.x[i], frame.y[i]);
+            if !(x.is_finite() && y.is_finite() && u[i].is_finite() && v[i].is_finite()) {
+                continue;
+            }
+            if x < view[0] || x > view[1] || y < view[2] || y > view[3] {
+                continue;
+            }
+            let key = ((x / spacing).floor() as i64, (y / spacing).floor() as i64);
+            let centre = ((key.0 as f64 + 0.5) * spacing, (key.1 as f64 + 0.5) * spacing);
+            let d = (x - centre.0).hypot(y - centre.1);
+            let entry = chosen.entry(key).or_insert((f64::INFINITY, usize::MAX, side));
+            if d < entry.0 || (d == entry.0 && i < entry.1) {
+                *entry = (d, i, side);
+            }
+        }
+    }
+    let k = f64::from(canvas.k());
+    let ppm = layout.ppm;
+    let to_px = |x: f64, y: f64| (layout.plot[0] + (x - view[0]) * ppm, layout.plot[1] + (view[3] - y) * ppm);
+    let width = (1.5 * k).round().max(1.0) as u32;
+    canvas.with_plotters(|root| {
+        use plotters::element::PathElement;
+        use plotters::style::{Color, BLACK};
+        let style = BLACK.stroke_width(width);
+        let ss = |(x, y): (f64, f64)| ((x * k).round() as i32, (y * k).round() as i32);
+        for &(_, i, side) in chosen.values() {
+            let (x, y) = (side * frame.x[i], frame.y[i]);
+            let (mut dx, mut dy) = (side * u[i] * arrows.scale, v[i] * arrows.scale);
+            let length = dx.hypot(dy);
+            if length * ppm < 1.0 {
+                continue;
+            }
+            if length > 3.0 * spacing {
+                (dx, dy) = (dx * 3.0 * spacing / length, dy * 3.0 * spacing / length);
+            }
+            let (tx, ty) = ((x + dx).clamp(view[0], view[1]), (y + dy).clamp(view[2], view[3]));
+            if (tx, ty) != (x + dx, y + dy) {
+                continue;
+            }
+            let (tail, tip) = (to_px(x, y), to_px(tx, ty));
+            let (ex, ey) = (tip.0 - tail.0, tip.1 - tail.1);
+            let len = ex.hypot(ey);
+            let head = (0.3 * len).min(8.0);
+            let (bx, by) = (ex / len, ey / len);
+            let barb = |s: f64| (tip.0 - head * (bx - s * 0.5 * by), tip.1 - head * (by + s * 0.5 * bx));
+            for path in [vec![ss(tail), ss(tip)], vec![ss(barb(1.0)), ss(tip), ss(barb(-1.0))]] {
+                root.draw(&PathElement::new(path, style)).map_err(|e| e.to_string())?;
+            }
+        }
+        Ok(())
+    })
 }
 
 /// Min and max of the finite values (positive ones for a log scale),

@@ -5,7 +5,9 @@
 use std::path::{Path, PathBuf};
 
 use hefp_output::lineplot::{render_lines, Series, SeriesStyle};
-use hefp_output::picture::{length_unit, render_png, ColorScale, Colormap, PictureOptions, BACKGROUND, NAN_COLOR};
+use hefp_output::picture::{
+    length_unit, render_png, Arrows, ColorScale, Colormap, PictureOptions, BACKGROUND, NAN_COLOR,
+};
 use hefp_output::{animate, atomic, vtk, Field, FieldData, Frame, PictureError};
 use image::AnimationDecoder;
 use vtkio::model::{Attribute, DataSet, Piece, VertexNumbers};
@@ -419,4 +421,42 @@ fn pictures_do_not_depend_on_particle_order() {
     let f = frame(&reversed, vec![Field::scalar("v", "", &v_rev)], true);
     render_png(&b, &f, &opts).unwrap();
     assert_eq!(std::fs::read(a).unwrap(), std::fs::read(b).unwrap());
+}
+
+#[test]
+fn arrows_point_along_the_velocity_and_mirror_with_the_particles() {
+    let l = lattice(10, 1e-3, 0.0, 0.0);
+    let n = l.x.len();
+    let (p, u, v) = (vec![0.5; n], vec![1.0; n], vec![0.0; n]);
+    let f = frame(
+        &l,
+        vec![Field::scalar("p", "Pa", &p), Field { name: "velocity", unit: "m/s", data: FieldData::Vector(&u, &v) }],
+        true,
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("p.png");
+    let mut opts = PictureOptions::new("p");
+    opts.range = Some((0.0, 1.0));
+    // 2 mm per m/s, one arrow per 2 mm square: the square at the origin takes particle 0
+    // (four tie at its centre), whose arrow runs from (0.5, 0.5) mm to (2.5, 0.5) mm.
+    opts.arrows = Some(Arrows { field: "velocity".into(), scale: 2e-3, spacing: Some(2e-3) });
+    let g = render_png(&path, &f, &opts).unwrap();
+    let img = read_rgb(&path);
+    let darkest = |x: f64, y: f64| {
+        let (px, py) = g.to_pixel(x, y);
+        let mut d = u32::MAX;
+        for dy in -1..=1 {
+            for dx in -1..=1 {
+                let c = img.get_pixel((px.floor() as i64 + dx) as u32, (py.floor() as i64 + dy) as u32).0;
+                d = d.min(c.iter().map(|&c| u32::from(c)).sum());
+            }
+        }
+        d
+    };
+    assert!(darkest(1.5e-3, 0.5e-3) < 100, "arrow along +r");
+    assert!(darkest(-1.5e-3, 0.5e-3) < 100, "its mirror along −r");
+    // Between rows of arrows (y = 1.5 mm, the square's other particles) nothing is drawn.
+    assert!(darkest(1.5e-3, 1.5e-3) > 300, "no arrow from the square's other particles");
+    opts.arrows = Some(Arrows { field: "p".into(), scale: 2e-3, spacing: None });
+    assert!(render_png(&path, &f, &opts).is_err(), "a scalar field cannot give arrows");
 }

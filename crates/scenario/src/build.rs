@@ -12,8 +12,10 @@
 use crate::shapes::{BoundingBox, Shape};
 use crate::spans::{FieldPath, SourceMap};
 use crate::validate::{approx, num};
-use crate::{Body, Deposit, Lattice, LatticeKind, Overlap, Scenario, ScenarioError};
+use crate::{Body, Deposit, Lattice, LatticeKind, Overlap, Planet, Scenario, ScenarioError};
 use hefp_core::boundary::Domain;
+use hefp_core::earth::Earth;
+use hefp_core::gravity::Gravity;
 use hefp_core::particles::{ParticleInit, Particles};
 use hefp_core::Simulation;
 
@@ -76,6 +78,32 @@ impl Window {
     }
 }
 
+/// The points of a rings lattice over a disk ([`LatticeKind::Rings`]): ring k at
+/// `a + (k + ½) s'` with `s' = (R − a)/K` for the whole number K nearest `(R − a)/s`,
+/// its `n = 2 max(1, round(π r/s'))` points at angles `(j + ½) 2π/n` from +y, so that
+/// the set is symmetric about the line through the centre along y and no point lies on it.
+pub(crate) fn ring_points(spacing: f64, shape: &Shape) -> Vec<[f64; 2]> {
+    let Shape::Disk { center, inner_radius, .. } = *shape else { return Vec::new() };
+    let (rings, step) = ring_step(spacing, shape);
+    let mut points = Vec::new();
+    for k in 0..rings {
+        let r = inner_radius + (k as f64 + 0.5) * step;
+        let n = 2 * ((std::f64::consts::PI * r / step).round() as usize).max(1);
+        for j in 0..n {
+            let phi = (j as f64 + 0.5) * std::f64::consts::TAU / n as f64;
+            points.push([center[0] + r * phi.sin(), center[1] + r * phi.cos()]);
+        }
+    }
+    points
+}
+
+/// How many rings a rings lattice lays over a disk, and the distance between them (m).
+fn ring_step(spacing: f64, shape: &Shape) -> (usize, f64) {
+    let Shape::Disk { radius, inner_radius, .. } = *shape else { return (0, spacing) };
+    let rings = ((radius - inner_radius) / spacing).round().max(1.0);
+    (rings as usize, (radius - inner_radius) / rings)
+}
+
 fn in_domain(domain: Option<&Domain>, p: [f64; 2]) -> bool {
     domain.is_none_or(|d| (0..2).all(|k| d.min[k] <= p[k] && p[k] <= d.max[k]))
 }
@@ -87,7 +115,8 @@ pub(crate) fn particles(s: &Scenario) -> Result<Particles, ScenarioError> {
     let mut made: Vec<(usize, ParticleInit)> = Vec::new();
     for (b, body) in s.bodies.iter().enumerate() {
         let path = FieldPath::root().key("body").index(b);
-        let new = fill(s, body).map_err(|m| fail(path.key("state").key("hydrostatic"), m))?;
+        let key = if body.state.planet.is_some() { "planet" } else { "hydrostatic" };
+        let new = fill(s, body).map_err(|m| fail(path.key("state").key(key), m))?;
         if new.is_empty() {
             return Err(fail(
                 path.key("shape"),
@@ -164,11 +193,21 @@ fn fill(s: &Scenario, body: &Body) -> Result<Vec<ParticleInit>, String> {
         (true, Some(gravity)) => Some(Column::new(s, body, within, -gravity.uniform()[1])?),
         _ => None,
     };
-    window
-        .points()
+    let planet = match (body.state.planet, s.gravity) {
+        (Some(Planet::Prem), Some(Gravity::SelfGravity { centre, .. })) => Some((Earth::prem(), centre)),
+        _ => None,
+    };
+    let points: Box<dyn Iterator<Item = [f64; 2]>> = match body.lattice.kind {
+        LatticeKind::Rings => Box::new(ring_points(body.lattice.spacing, &body.shape).into_iter()),
+        _ => Box::new(window.points()),
+    };
+    points
         .filter(|&p| body.shape.contains(p) && in_domain(domain, p))
         .map(|p| {
             let [vx, vy] = body.state.velocity.at(p);
+            if let Some((earth, centre)) = &planet {
+                return planet_particle(body, earth, p[0].hypot(p[1] - centre), p, s.run.geometry, area);
+            }
             let rho = match &column {
                 Some(c) => c.density(p[1])?,
                 None => body.state.density,
@@ -187,6 +226,56 @@ fn fill(s: &Scenario, body: &Body) -> Result<Vec<ParticleInit>, String> {
             })
         })
         .collect()
+}
+
+/// A planet's particle at distance `r` (m) from its centre: at rest in the model's
+/// undisturbed state, which its Murnaghan EOS keeps as its reference.
+fn planet_particle(
+    body: &Body,
+    earth: &Earth,
+    r: f64,
+    p: [f64; 2],
+    geometry: hefp_core::Geometry,
+    area: f64,
+) -> Result<ParticleInit, String> {
+    if r > earth.surface_radius() {
+        return Err(format!(
+            "the particle at ({}, {}) m lies {} m from the self-gravity's centre, outside the planet's radius {} m: make the body's shape fit inside it",
+            approx(p[0]),
+            approx(p[1]),
+            approx(r),
+            num(earth.surface_radius())
+        ));
+    }
+    // The mean density over the particle's radial extent, so that a layer thinner than
+    // a spacing (the crust) weighs what it should.
+    let half = 0.5 * radial_step(body);
+    let (lo, hi) = ((r - half).max(0.0), (r + half).min(earth.surface_radius()));
+    let rho = if hi > lo {
+        (earth.mass_inside(hi) - earth.mass_inside(lo)) / (4.0 / 3.0 * std::f64::consts::PI * (hi.powi(3) - lo.powi(3)))
+    } else {
+        earth.density(r)
+    };
+    Ok(ParticleInit {
+        material: body.material,
+        mass: geometry.particle_mass(rho, area, p[0]),
+        x: p[0],
+        y: p[1],
+        rho,
+        h: area.sqrt(),
+        rest_rho: rho,
+        rest_p: earth.pressure(r),
+        rest_gamma: earth.gruneisen(r),
+        ..Default::default()
+    })
+}
+
+/// The radial extent of a planet's particle (m): its rings' distance, or the spacing.
+fn radial_step(body: &Body) -> f64 {
+    match body.lattice.kind {
+        LatticeKind::Rings => ring_step(body.lattice.spacing, &body.shape).1,
+        _ => body.lattice.spacing,
+    }
 }
 
 /// A hydrostatic body's pressure below its top `y_top`, `dp/dy = −ρ(p) g` at its

@@ -36,7 +36,7 @@ use std::path::Path;
 pub const MAX_PARTICLES: usize = 20_000_000;
 
 /// Output fields that may be listed in `output.fields`, in their default order.
-pub const FIELDS: [&str; 21] = [
+pub const FIELDS: [&str; 23] = [
     "rho",
     "p",
     "e",
@@ -58,6 +58,8 @@ pub const FIELDS: [&str; 21] = [
     "sqq",
     "burn_fraction",
     "light_time",
+    "overpressure",
+    "radial_velocity",
 ];
 
 /// Colour maps that pictures may use.
@@ -120,7 +122,8 @@ pub struct Lattice {
 }
 
 impl Lattice {
-    /// In-plane area of one particle in m²: s² (square) or s²·√3/2 (hexagonal).
+    /// In-plane area of one particle in m²: s² (square and rings) or s²·√3/2
+    /// (hexagonal).
     pub fn cell_area(&self) -> f64 {
         self.spacing * self.row_pitch()
     }
@@ -128,7 +131,7 @@ impl Lattice {
     /// Distance between rows in m: s (square) or s·√3/2 (hexagonal).
     pub fn row_pitch(&self) -> f64 {
         match self.kind {
-            LatticeKind::Square => self.spacing,
+            LatticeKind::Square | LatticeKind::Rings => self.spacing,
             LatticeKind::Hexagonal => self.spacing * 0.75f64.sqrt(),
         }
     }
@@ -142,6 +145,11 @@ pub enum LatticeKind {
     /// Rows `s·√3/2` apart, every other row shifted by `s/2`: each point has six
     /// neighbours at distance `s`.
     Hexagonal,
+    /// Concentric rings about a disk's centre, a whole number of them between its
+    /// inner and outer radius (the spacing adjusted to fit), each with an even number
+    /// of points about `s` apart: a sphere in RZ, or a planet, whose surface is then a
+    /// ring half a spacing inside the radius.
+    Rings,
 }
 
 /// What a body does where it overlaps an earlier one.
@@ -169,6 +177,19 @@ pub struct State {
     /// the weight above, `dp/dy = −ρ g`, at the same specific energy (an isothermal
     /// ideal gas; a solid's lithostatic compression), the density from the EOS.
     pub hydrostatic: bool,
+    /// A planet's undisturbed state laid by radius from the self-gravity's centre;
+    /// `density` is then its surface density and `energy` 0.
+    pub planet: Option<Planet>,
+}
+
+/// A planet model for a body's state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Planet {
+    /// PREM (Dziewonski & Anderson 1981), [`hefp_core::earth::Earth::prem`]: each
+    /// particle gets ρ0(R), p0(R) and γ(R) as its density and its Murnaghan EOS's
+    /// undisturbed state, and `E = 0`.
+    Prem,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -266,6 +287,9 @@ pub struct Picture {
     /// Colour range `(lo, hi)` with `lo < hi` (`lo > 0` for a log scale); automatic when
     /// `None`.
     pub range: Option<(f64, f64)>,
+    /// Velocity arrows over the picture: `(scale` in s (m of arrow per m/s)`, spacing` in
+    /// m, automatic when `None`).
+    pub arrows: Option<(f64, Option<f64>)>,
 }
 
 impl Scenario {

@@ -182,11 +182,12 @@ pub struct Lattice {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct State {
-    pub density: f64,
+    pub density: Option<f64>,
     pub pressure: Option<f64>,
     pub energy: Option<f64>,
     pub velocity: Option<Velocity>,
     pub hydrostatic: Option<bool>,
+    pub planet: Option<crate::Planet>,
 }
 
 #[derive(Deserialize)]
@@ -282,6 +283,14 @@ pub struct Picture {
     pub log: bool,
     pub colormap: Option<String>,
     pub range: Option<Pair>,
+    pub arrows: Option<Arrows>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Arrows {
+    pub scale: f64,
+    pub spacing: Option<f64>,
 }
 
 /// What the key at the end of `keys` (a path without its indices) holds, in words and
@@ -327,14 +336,17 @@ pub fn describe(keys: &[&str]) -> Option<&'static str> {
         (_, "inner_radius") if shape => "the inner radius in m, a number >= 0",
         (_, "points") if shape => "the corners [[x, y], ...] in m",
         (_, "shapes") if shape => "an array of shapes",
-        (Some("body"), "lattice") => "a lattice: { type = \"square\" or \"hexagonal\", spacing = ... }",
-        (Some("lattice"), "type") => "\"square\" or \"hexagonal\"",
+        (Some("body"), "lattice") => "a lattice: { type = \"square\", \"hexagonal\" or \"rings\", spacing = ... }",
+        (Some("lattice"), "type") => "\"square\", \"hexagonal\" or \"rings\" (about a disk's centre)",
         (Some("lattice"), "spacing") => "the lattice spacing in m, a number > 0",
         (Some("body"), "state") => {
             "the initial state: { density = ..., pressure = ... or energy = ..., velocity = [vx, vy] }"
         }
         (Some("state"), "hydrostatic") => {
             "true for a state in hydrostatic equilibrium under the uniform gravity (density and pressure are those at the body's top)"
+        }
+        (Some("state"), "planet") => {
+            "\"prem\": the undisturbed Earth of PREM about the self-gravity's centre (density, hydrostatic pressure and Grüneisen parameter by radius; a Murnaghan material)"
         }
         (Some("state"), "density") => "the density in kg/m^3, a number > 0",
         (Some("state"), "pressure") => "the pressure in Pa, a number >= 0",
@@ -352,6 +364,9 @@ pub fn describe(keys: &[&str]) -> Option<&'static str> {
         (Some("pictures"), "log") => "true or false",
         (Some("pictures"), "colormap") => "the name of a colour map",
         (Some("pictures"), "range") => "the colour range [lo, hi]",
+        (Some("pictures"), "arrows") => "a table { scale = s, spacing = m } of velocity arrows",
+        (Some("arrows"), "scale") => "the arrows' length per unit of velocity in s (m per m/s)",
+        (Some("arrows"), "spacing") => "the distance between arrows in m",
         _ => return None,
     })
 }

@@ -11,8 +11,8 @@ use crate::schema;
 use crate::shapes::{self, Shape};
 use crate::spans::{FieldPath, SourceMap};
 use crate::{
-    Body, Deposit, Lattice, LatticeKind, Output, Picture, Run, Scenario, ScenarioError, Schedule, State, Velocity,
-    COLORMAPS, FIELDS, MAX_PARTICLES,
+    Body, Deposit, Lattice, LatticeKind, Output, Picture, Planet, Run, Scenario, ScenarioError, Schedule, State,
+    Velocity, COLORMAPS, FIELDS, MAX_PARTICLES,
 };
 use hefp_core::boundary::{Domain, SideKind, SIDE_NAMES};
 use hefp_core::burn::Detonator;
@@ -62,6 +62,14 @@ pub(crate) fn parse(text: &str, file_name: &str) -> Result<Scenario> {
     let detonators = check.detonators(file.detonator, &materials, &bodies)?;
     let output = check.output(file.output, run.end_time)?;
     let gravity = file.gravity.map(|g| check.gravity(g, run.geometry, domain.as_ref())).transpose()?;
+    if let Some(b) = bodies.iter().position(|b| b.state.planet.is_some()) {
+        if !matches!(gravity, Some(Gravity::SelfGravity { .. })) {
+            return Err(check.error(
+                &root().key("body").index(b).key("state").key("planet"),
+                "a planet is laid about the centre of its self-gravity: add [gravity] with type = \"self\" and centre (m)",
+            ));
+        }
+    }
     if let Some(b) = bodies.iter().position(|b| b.state.hydrostatic) {
         if !matches!(gravity, Some(Gravity::Uniform { .. })) {
             return Err(check.error(
@@ -511,6 +519,12 @@ impl Check<'_> {
                 self.error(&at, format!("expected a lattice spacing between 1e-150 m and 1e150 m, got {} m", num(s)))
             );
         }
+        if lattice.kind == LatticeKind::Rings && !matches!(shape, Shape::Disk { .. }) {
+            return Err(self.error(
+                &path.key("type"),
+                "a rings lattice is laid about a disk's centre: give the body a shape of type \"disk\", or use a \"square\" or \"hexagonal\" lattice",
+            ));
+        }
         let (origin, fill) = (build::origin(domain), build::fill_box(shape, domain));
         let reach =
             (0..2).map(|d| (fill.min[d] - origin[d]).abs().max((fill.max[d] - origin[d]).abs())).fold(0.0, f64::max);
@@ -783,7 +797,16 @@ impl Check<'_> {
 
     fn state(&self, path: &FieldPath, raw: schema::State, material: &Material, geometry: Geometry) -> Result<State> {
         let eos = &material.eos;
-        let density = self.positive(&path.key("density"), raw.density, "density in kg/m^3")?;
+        if let Some(planet) = raw.planet {
+            return self.planet_state(path, raw, planet, material);
+        }
+        let Some(density) = raw.density else {
+            return Err(self.error(
+                path,
+                format!("missing key `density`: {}", schema::describe(&path.key("density").keys()).unwrap_or_default()),
+            ));
+        };
+        let density = self.positive(&path.key("density"), density, "density in kg/m^3")?;
         let energy = match (raw.pressure, raw.energy) {
             // An explosive starts unreacted, holding its detonation energy.
             (p, e) if material.detonation.is_some() => {
@@ -857,7 +880,40 @@ impl Check<'_> {
                 Velocity::Linear { gradient: rows, center }
             }
         };
-        Ok(State { density, energy, velocity, hydrostatic: raw.hydrostatic.unwrap_or(false) })
+        Ok(State { density, energy, velocity, hydrostatic: raw.hydrostatic.unwrap_or(false), planet: None })
+    }
+
+    /// A planet's state: its model gives the density and pressure, so the file gives
+    /// neither, and its material must carry the model's reference state (Murnaghan).
+    fn planet_state(&self, path: &FieldPath, raw: schema::State, planet: Planet, material: &Material) -> Result<State> {
+        let given = [
+            (raw.density.is_some(), "density"),
+            (raw.pressure.is_some(), "pressure"),
+            (raw.energy.is_some(), "energy"),
+            (raw.hydrostatic.is_some(), "hydrostatic"),
+            (raw.velocity.is_some(), "velocity"),
+        ];
+        if let Some(key) = given.into_iter().find(|q| q.0).map(|q| q.1) {
+            return Err(self.error(
+                &path.key(key),
+                format!("a planet's state is its model's, at rest: it takes no {key} (give the planet alone, planet = \"prem\")"),
+            ));
+        }
+        if !matches!(material.eos, Eos::Murnaghan { .. }) {
+            return Err(self.error(
+                &path.key("planet"),
+                format!("a planet's particles carry their own undisturbed density, pressure and Grüneisen parameter, which only the Murnaghan EOS reads; material `{}` has another EOS: give it eos = {{ type = \"murnaghan\", ... }}", material.name),
+            ));
+        }
+        let Planet::Prem = planet;
+        let earth = hefp_core::earth::Earth::prem();
+        Ok(State {
+            density: earth.density(earth.surface_radius()),
+            energy: 0.0,
+            velocity: Velocity::Uniform([0.0, 0.0]),
+            hydrostatic: false,
+            planet: Some(planet),
+        })
     }
 
     fn deposits(&self, raw: Vec<schema::Deposit>, geometry: Geometry) -> Result<Vec<Deposit>> {
@@ -1085,7 +1141,19 @@ impl Check<'_> {
                 Some((lo, hi))
             }
         };
-        Ok(Picture { field: raw.field, log: raw.log, colormap, range })
+        let arrows = match raw.arrows {
+            None => None,
+            Some(a) => {
+                let at = path.key("arrows");
+                let scale = self.positive(&at.key("scale"), a.scale, "arrow scale in s (m of arrow per m/s)")?;
+                let spacing = match a.spacing {
+                    None => None,
+                    Some(v) => Some(self.positive(&at.key("spacing"), v, "arrow spacing in m")?),
+                };
+                Some((scale, spacing))
+            }
+        };
+        Ok(Picture { field: raw.field, log: raw.log, colormap, range, arrows })
     }
 }
 
