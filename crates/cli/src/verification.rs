@@ -1709,7 +1709,7 @@ eos = {{ type = "ideal_gas", gamma = 2.0 }}
 [[body]]
 material = "gas"
 shape = {{ type = "disk", center = [0.0, 0.0], radius = {big_r} }}
-lattice = {{ type = "square", spacing = {} }}
+lattice = {{ type = "rings", spacing = {} }}
 state = {{ density = {rho_c}, energy = 1.0 }}
 "#,
         big_r / across as f64
@@ -1752,4 +1752,383 @@ state = {{ density = {rho_c}, energy = 1.0 }}
         central_density_change,
         energy_drift: (sim.totals().energy() - e0.energy()) / e0.gravitational.abs(),
     })
+}
+
+/// How long after a station's trigger its first pulse is looked for (s): a pulse
+/// smeared over a few spacings of 100 km at some 10 km/s.
+const PICK_WINDOW: f64 = 150.0;
+
+/// The onset of a pulse in a seismogram `(t, u)`: where `|u|` first reaches half of the
+/// first pulse's peak, the largest `|u|` within `window` of the first crossing of
+/// `trigger`; linear between samples. A front smeared by the method over a few spacings
+/// rises ahead of the exact one and peaks behind it; its half-amplitude point is where
+/// the front is. `None` where nothing crosses the trigger.
+pub fn onset(record: &[(f64, f64)], trigger: f64, window: f64) -> Option<f64> {
+    let k = record.iter().position(|q| q.1.abs() > trigger)?;
+    let t0 = record[k].0;
+    let peak = record[k..].iter().take_while(|q| q.0 <= t0 + window).map(|q| q.1.abs()).fold(0.0, f64::max);
+    let half = 0.5 * peak;
+    // Above the trigger: forward from it; below: back from it to where the rise began.
+    let j = if half >= trigger {
+        k + record[k..].iter().position(|q| q.1.abs() >= half)?
+    } else {
+        record[..k].iter().rposition(|q| q.1.abs() < half).map_or(0, |i| i + 1)
+    };
+    if j == 0 {
+        return Some(record[0].0);
+    }
+    let ((ta, a), (tb, b)) = ((record[j - 1].0, record[j - 1].1.abs()), (record[j].0, record[j].1.abs()));
+    Some(ta + (half - a) / (b - a) * (tb - ta))
+}
+
+/// One angular distance of [`seismology`].
+#[derive(Clone, Debug)]
+pub struct Arrival {
+    pub distance_deg: f64,
+    /// First arrival in the run (s after contact): the [`onset`] of the departure of
+    /// the station's radial velocity from the same station's in the undisturbed Earth,
+    /// triggered at the threshold. `None`: nothing by the end.
+    pub simulated: Option<f64>,
+    /// Ray tracing through the EOS's bulk sound speed at rest (s); `None`: in a shadow.
+    pub bulk_sound: Option<f64>,
+    /// PREM's first P-type phase and its time (TauP, `travel_times.csv`).
+    pub prem: Option<(String, f64)>,
+    /// Largest departure of the station's radial velocity (m/s) over the run.
+    pub peak: f64,
+    /// The departure (m/s, signed) against time after contact (s), at every step: the
+    /// station's seismogram.
+    pub seismogram: Vec<(f64, f64)>,
+}
+
+#[derive(Clone, Debug)]
+pub struct SeismologyResult {
+    pub particles: usize,
+    pub end_time: f64,
+    pub threshold: f64,
+    pub arrivals: Vec<Arrival>,
+    /// Kinetic + internal + gravitational energy at the end minus at the start, over
+    /// the impactor's kinetic energy, and over the magnitude of the total.
+    pub energy_change_over_impact: f64,
+    pub energy_change_over_total: f64,
+    /// Largest speed in the undisturbed twin over its local sound speed.
+    pub twin_max_speed: f64,
+}
+
+/// First arrivals of a global impact's wave at the Earth's surface (spec §4b), from a
+/// scenario whose first body is a `planet = "prem"` Earth centred at the origin and
+/// whose particles of other materials are the impactor, which strikes the pole on the
+/// +z axis.
+///
+/// The run goes beside an undisturbed twin (the Earth alone, interpolated to the run's
+/// step times) so that the lattice's own small motions are not taken for the wave.
+/// The stations are particles of the outermost ring at 10°, 20°, …, 180° from the
+/// pole; the time is counted from the impactor's contact (its gap over its speed).
+/// Against: rays through the bulk sound speed of the Murnaghan EOS at rest,
+/// `c² = (K0 + γ p0)/ρ0` ([`hefp_core::rays`]), and PREM's P/PKIKP times.
+pub fn seismology(text: &str, name: &str, threshold: f64) -> Result<SeismologyResult> {
+    use hefp_core::earth::Earth;
+    let scenario = Scenario::parse(text, name).map_err(|e| anyhow!("{e}"))?;
+    let end = scenario.run.end_time;
+    let mut sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
+    // The Earth's particles are those of its material (the impactor may be bonded to
+    // it, one piece).
+    let earth = sim.particles.material[0];
+    let mut alone = Particles::default();
+    for i in (0..sim.particles.len()).filter(|&i| sim.particles.material[i] == earth) {
+        alone.push(sim.particles.get(i));
+    }
+    let mut twin =
+        Simulation::new(sim.geometry, sim.domain.clone(), sim.materials.clone(), sim.numerics.clone(), alone);
+    twin.gravity = sim.gravity;
+    // The impactor: its lowest point's height above the ground, and its speed.
+    let prem = Earth::prem();
+    let p = &sim.particles;
+    let impactor: Vec<usize> = (0..p.len()).filter(|&i| p.material[i] != earth).collect();
+    let lowest = impactor.iter().map(|&i| p.y[i] - 0.5 * p.h[i]).fold(f64::INFINITY, f64::min);
+    let speed = impactor.iter().map(|&i| p.vy[i].abs()).fold(0.0, f64::max);
+    let contact = if speed > 0.0 { (lowest - prem.surface_radius()).max(0.0) / speed } else { 0.0 };
+    let impact_energy: f64 = impactor.iter().map(|&i| 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i])).sum();
+    // Stations on the outermost ring, by id.
+    let t = &twin.particles;
+    let radius = |i: usize| t.x[i].hypot(t.y[i]);
+    let top = (0..t.len()).map(radius).fold(0.0, f64::max);
+    let outer: Vec<usize> = (0..t.len()).filter(|&i| radius(i) > top - 0.25 * t.h[i]).collect();
+    let spacing = outer.iter().map(|&i| t.h[i]).sum::<f64>() / outer.len() as f64;
+    let distances: Vec<f64> = (1..=18).map(|k| 10.0 * k as f64).collect();
+    let stations: Vec<u64> = distances
+        .iter()
+        .map(|&d| {
+            let angle = |i: usize| t.x[i].atan2(t.y[i]).to_degrees();
+            let best = outer.iter().copied().min_by(|&a, &b| (angle(a) - d).abs().total_cmp(&(angle(b) - d).abs()));
+            t.id[best.expect("an outer ring")]
+        })
+        .collect();
+    let radial = |s: &Simulation, ids: &[u64]| -> Vec<f64> {
+        let p = &s.particles;
+        let at: std::collections::HashMap<u64, usize> = (0..p.len()).map(|i| (p.id[i], i)).collect();
+        ids.iter()
+            .map(|id| at.get(id).map_or(f64::NAN, |&i| (p.vx[i] * p.x[i] + p.vy[i] * p.y[i]) / p.x[i].hypot(p.y[i])))
+            .collect()
+    };
+    let e0 = sim.totals().energy();
+    // Each run steps freely (landing on sample times would shorten its steps, and the
+    // growth limit would keep them short); the stations' radial velocities are kept at
+    // every step and compared at the impact run's step times, the twin's interpolated.
+    let record = |s: &mut Simulation, series: &mut Vec<(f64, Vec<f64>)>, max_speed: &mut f64| -> Result<()> {
+        series.push((s.time, radial(s, &stations)));
+        while s.time < end {
+            s.step(end).map_err(|e| anyhow!("{name}: t = {:.4e} s: {e}", s.time))?;
+            series.push((s.time, radial(s, &stations)));
+            let p = &s.particles;
+            *max_speed = (0..p.len()).map(|i| p.vx[i].hypot(p.vy[i]) / p.c[i]).fold(*max_speed, f64::max);
+        }
+        Ok(())
+    };
+    let (mut hit, mut quiet) = (Vec::new(), Vec::new());
+    let (mut ignored, mut twin_max_speed) = (0.0, 0.0);
+    record(&mut sim, &mut hit, &mut ignored)?;
+    record(&mut twin, &mut quiet, &mut twin_max_speed)?;
+    let twin_at = |t: f64, s: usize| -> f64 {
+        let k = quiet.partition_point(|q| q.0 < t).clamp(1, quiet.len() - 1);
+        let ((t0, a), (t1, b)) = (&quiet[k - 1], &quiet[k]);
+        let f = if t1 > t0 { ((t - t0) / (t1 - t0)).clamp(0.0, 1.0) } else { 1.0 };
+        a[s] + f * (b[s] - a[s])
+    };
+    let mut peak = vec![0.0f64; stations.len()];
+    let mut seismograms: Vec<Vec<(f64, f64)>> = vec![Vec::new(); stations.len()];
+    for s in 0..stations.len() {
+        for (t, v) in &hit {
+            let signed = v[s] - twin_at(*t, s);
+            seismograms[s].push((t - contact, signed));
+            peak[s] = peak[s].max(signed.abs());
+        }
+    }
+    let first: Vec<Option<f64>> = seismograms.iter().map(|g| onset(g, threshold, PICK_WINDOW)).collect();
+    // Bulk sound at rest, through the same EOS on the same Earth: PREM's density
+    // averaged over a ring spacing, as the particles are laid (`planet = "prem"`; the
+    // 24 km crust, unresolved, would otherwise be a fast lid over a slower mantle).
+    let eos = sim.materials[usize::from(sim.particles.material[0])].eos;
+    let half = 0.5 * spacing;
+    let bulk = |r: f64| {
+        let (lo, hi) = ((r - half).max(0.0), (r + half).min(prem.surface_radius()));
+        let rho = (prem.mass_inside(hi) - prem.mass_inside(lo))
+            / (4.0 / 3.0 * std::f64::consts::PI * (hi.powi(3) - lo.powi(3)));
+        eos.with_rest_state(rho, prem.pressure(r), prem.gruneisen(r)).sound_speed(rho, 0.0)
+    };
+    let radians: Vec<f64> = distances.iter().map(|d| d.to_radians()).collect();
+    let rays = hefp_core::rays::first_arrivals(bulk, prem.surface_radius(), 6371, 100_000, &radians);
+    let table = hefp_core::earth::travel_times();
+    let arrivals = distances
+        .iter()
+        .enumerate()
+        .map(|(s, &d)| Arrival {
+            distance_deg: d,
+            simulated: first[s],
+            bulk_sound: rays[s],
+            prem: table.iter().find(|t| t.distance_deg == d).map(|t| (t.phase.clone(), t.prem)),
+            peak: peak[s],
+            seismogram: std::mem::take(&mut seismograms[s]),
+        })
+        .collect();
+    let change = sim.totals().energy() - e0;
+    Ok(SeismologyResult {
+        particles: sim.particles.len(),
+        end_time: end,
+        threshold,
+        arrivals,
+        energy_change_over_impact: change / impact_energy,
+        energy_change_over_total: change / e0.abs(),
+        twin_max_speed,
+    })
+}
+
+/// The crater of [`crater`] at one time.
+#[derive(Clone, Copy, Debug)]
+pub struct CraterSample {
+    pub time: f64,
+    /// Radius (m) at which the target's surface comes back up to its level before the
+    /// impact, and the depth (m) of the surface on the axis below that level.
+    pub radius: f64,
+    pub depth: f64,
+    /// Volume (m³) of the cavity below the level.
+    pub volume: f64,
+}
+
+#[derive(Clone, Debug)]
+pub struct CraterResult {
+    pub particles: usize,
+    pub samples: Vec<CraterSample>,
+    /// The transient crater: the sample of largest volume.
+    pub transient: CraterSample,
+    /// Peak pressure (Pa) reached on the axis against the initial depth below the
+    /// target's surface (m), of the target's particles within a spacing of the axis.
+    pub peak_pressure: Vec<(f64, f64)>,
+    /// Kinetic + internal + gravitational energy at the end minus at the start, over
+    /// the impactor's kinetic energy.
+    pub energy_change_over_impact: f64,
+}
+
+/// A local impact's transient crater (spec §4a) in an axisymmetric scenario whose
+/// bodies named `target` (the rock layers, by name) lie under a level `level` (m) —
+/// the pre-impact surface the crater is measured at — and whose last body is the
+/// impactor. At each sample time the rock's surface is traced in columns one spacing
+/// wide: from the bottom up, the top of the rock before the first gap of more than
+/// 2.5 spacings (so that flying ejecta are not taken for the ground). The crater's
+/// radius is where that surface first comes back to within half a spacing of the
+/// level, its volume what lies below the level inside; the transient crater is the
+/// sample of largest volume.
+pub fn crater(text: &str, name: &str, target: &[&str], level: f64, sample: f64) -> Result<CraterResult> {
+    use std::collections::HashMap;
+    let scenario = Scenario::parse(text, name).map_err(|e| anyhow!("{e}"))?;
+    let end = scenario.run.end_time;
+    let rock: Vec<u16> =
+        scenario.bodies.iter().filter(|b| target.contains(&b.name.as_str())).map(|b| b.material).collect();
+    if rock.is_empty() {
+        return Err(anyhow!("{name}: no body named {target:?}"));
+    }
+    let spacing = scenario.bodies.iter().map(|b| b.lattice.spacing).fold(0.0, f64::max);
+    let mut sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
+    let impactor_piece = scenario.bodies.last().map(|b| b.piece).unwrap_or(0);
+    let impact_energy = {
+        let p = &sim.particles;
+        (0..p.len())
+            .filter(|&i| p.body[i] == impactor_piece)
+            .map(|i| 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]))
+            .sum::<f64>()
+    };
+    let e0 = sim.totals().energy();
+    // The target's particles near the axis, by id, with their initial depth.
+    let p = &sim.particles;
+    let on_axis: HashMap<u64, f64> = (0..p.len())
+        .filter(|&i| rock.contains(&p.material[i]) && p.x[i] < spacing)
+        .map(|i| (p.id[i], level - p.y[i]))
+        .collect();
+    let mut peak: HashMap<u64, f64> = on_axis.keys().map(|&id| (id, 0.0)).collect();
+    let mut samples = Vec::new();
+    let count = (end / sample).round().max(1.0) as usize;
+    for k in 1..=count {
+        let time = (k as f64 * sample).min(end);
+        // Peak pressure at every step, not only at the samples.
+        while sim.time < time {
+            sim.step(time).map_err(|e| anyhow!("{name}: t = {:.4e} s: {e}", sim.time))?;
+            let p = &sim.particles;
+            for i in 0..p.len() {
+                if let Some(v) = peak.get_mut(&p.id[i]) {
+                    *v = v.max(p.p[i]);
+                }
+            }
+        }
+        let p = &sim.particles;
+        let mut columns: HashMap<i64, Vec<f64>> = HashMap::new();
+        for i in (0..p.len()).filter(|&i| rock.contains(&p.material[i])) {
+            columns.entry((p.x[i] / spacing).floor() as i64).or_default().push(p.y[i]);
+        }
+        let surface = |c: i64| -> Option<f64> {
+            let mut ys = columns.get(&c)?.clone();
+            ys.sort_by(f64::total_cmp);
+            let mut top = ys[0];
+            for &y in &ys[1..] {
+                if y - top > 2.5 * spacing {
+                    break;
+                }
+                top = y;
+            }
+            // The particle's top face, not its centre.
+            Some(top + 0.5 * spacing)
+        };
+        let (mut radius, mut volume) = (0.0, 0.0);
+        let depth = level - surface(0).unwrap_or(f64::NEG_INFINITY).min(level);
+        for c in 0.. {
+            match surface(c) {
+                // Half a spacing of settling under the weight above is not a crater.
+                Some(top) if top < level - 0.5 * spacing => {
+                    let (r0, r1) = (c as f64 * spacing, (c + 1) as f64 * spacing);
+                    volume += std::f64::consts::PI * (r1 * r1 - r0 * r0) * (level - top);
+                    radius = r1;
+                }
+                Some(_) => break,
+                None => {
+                    radius = (c + 1) as f64 * spacing;
+                    if c as f64 * spacing > 1e3 * spacing {
+                        break;
+                    }
+                }
+            }
+        }
+        samples.push(CraterSample { time, radius, depth, volume });
+    }
+    let transient = *samples.iter().max_by(|a, b| a.volume.total_cmp(&b.volume)).expect("a sample");
+    let mut peak_pressure: Vec<(f64, f64)> = on_axis.iter().map(|(id, &d)| (d, peak[id])).collect();
+    peak_pressure.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Ok(CraterResult {
+        particles: sim.particles.len(),
+        samples,
+        transient,
+        peak_pressure,
+        energy_change_over_impact: (sim.totals().energy() - e0) / impact_energy,
+    })
+}
+
+/// The undisturbed Earth of [`earth_at_rest`].
+#[derive(Clone, Debug)]
+pub struct EarthAtRest {
+    pub particles: usize,
+    pub end_time: f64,
+    /// Per sample: time (s), largest speed over the local sound speed (all particles,
+    /// and those within 0.9 R), and the change of the central density (within 600 km).
+    pub samples: Vec<(f64, f64, f64, f64)>,
+    /// Change of the total energy (with the gravitational) over its magnitude.
+    pub energy_drift: f64,
+}
+
+/// A scenario of a planet laid at rest (`planet = "prem"`, `scenarios/examples/
+/// earth_at_rest.toml`) run to `end` (s), sampled every `sample` s.
+pub fn earth_at_rest(text: &str, name: &str, end: f64, sample: f64) -> Result<EarthAtRest> {
+    let scenario = Scenario::parse(text, name).map_err(|e| anyhow!("{e}"))?;
+    let mut sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
+    let surface = hefp_core::earth::Earth::prem().surface_radius();
+    let central = |sim: &Simulation| {
+        let p = &sim.particles;
+        let inside: Vec<usize> = (0..p.len()).filter(|&i| p.x[i].hypot(p.y[i]) < 6.0e5).collect();
+        inside.iter().map(|&i| p.mass[i] * p.rho[i]).sum::<f64>() / inside.iter().map(|&i| p.mass[i]).sum::<f64>()
+    };
+    let (e0, rho0) = (sim.totals().energy(), central(&sim));
+    let mut samples = Vec::new();
+    for k in 1..=(end / sample).ceil() as usize {
+        let time = (k as f64 * sample).min(end);
+        run_steps(&mut sim, time).map_err(|e| anyhow!("{name}: {e}"))?;
+        let p = &sim.particles;
+        let (mut all, mut inside) = (0.0f64, 0.0f64);
+        for i in 0..p.len() {
+            let v = p.vx[i].hypot(p.vy[i]) / p.c[i];
+            all = all.max(v);
+            if p.x[i].hypot(p.y[i]) < 0.9 * surface {
+                inside = inside.max(v);
+            }
+        }
+        samples.push((time, all, inside, central(&sim) / rho0 - 1.0));
+    }
+    Ok(EarthAtRest {
+        particles: sim.particles.len(),
+        end_time: end,
+        samples,
+        energy_drift: (sim.totals().energy() - e0) / e0.abs(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_onset_of_a_smeared_front_is_its_half_amplitude_point() {
+        // u = A (1 + tanh((t − t0)/w))/2 peaks at A behind the front; its half is at t0,
+        // whichever side of the trigger it lies.
+        for (a, trigger) in [(1.0, 0.05), (0.08, 0.05), (-2.0, 0.05)] {
+            let (t0, w) = (400.0, 20.0);
+            let record: Vec<(f64, f64)> =
+                (0..2000).map(|k| k as f64 * 0.5).map(|t| (t, a * 0.5 * (1.0 + ((t - t0) / w).tanh()))).collect();
+            let t = super::onset(&record, trigger, 150.0).expect("an onset");
+            assert!((t - t0).abs() < 0.05, "A {a}: onset {t} against {t0}");
+        }
+        assert_eq!(super::onset(&[(0.0, 0.01), (1.0, 0.02)], 0.05, 150.0), None);
+    }
 }

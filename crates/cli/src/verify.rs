@@ -295,6 +295,8 @@ pub fn run(out: &Path, quick: bool) -> Result<()> {
     atomic::write(&out.join("report.md"), md.as_bytes())?;
     column(&mut md, scale)?;
     atomic::write(&out.join("report.md"), md.as_bytes())?;
+    planetary(&mut md, out, scale)?;
+    atomic::write(&out.join("report.md"), md.as_bytes())?;
     long_rod(&mut md, out, scale)?;
     atomic::write(&out.join("report.md"), md.as_bytes())?;
     shaped_charge(&mut md, out)?;
@@ -668,7 +670,7 @@ fn column(md: &mut String, scale: usize) -> Result<()> {
         }
     }
     writeln!(md, "\nTarget: {}\n", pass(ok))?;
-    writeln!(md, "## Self-gravitating polytrope of index 1 at rest (γ = 2 gas, R = 6400 km, ρ_c = 10⁴ kg/m³, monopole; 10 sound-crossing times of R/c_c = 1085 s)\n\nLaid with the exact profile on a square RZ lattice. Speeds over the central sound speed, sampled every crossing time. Target (the planetary issue): every speed below 1 % of the sound speed.\n\n| particles across R | particles | largest speed / c_c | within 0.9 R | central density, largest change | energy drift over −W₀ |\n|---:|---:|---:|---:|---:|---:|")?;
+    writeln!(md, "## Self-gravitating polytrope of index 1 at rest (γ = 2 gas, R = 6400 km, ρ_c = 10⁴ kg/m³, monopole; 10 sound-crossing times of R/c_c = 1085 s)\n\nLaid with the exact profile on a rings lattice (`type = \"rings\"`, as the Earth). Speeds over the central sound speed, sampled every crossing time. Target (the planetary issue): every speed below 1 % of the sound speed.\n\n| particles across R | particles | largest speed / c_c | within 0.9 R | central density, largest change | energy drift over −W₀ |\n|---:|---:|---:|---:|---:|---:|")?;
     let mut ok = true;
     for across in [20, 40 / scale] {
         match verification::polytrope(across, 0, 10.0) {
@@ -687,6 +689,92 @@ fn column(md: &mut String, scale: usize) -> Result<()> {
         }
     }
     writeln!(md, "\nTarget: {}\n", pass(ok))?;
+    Ok(())
+}
+
+/// The planetary issue's runs: the Earth at rest, the global impact's first arrivals,
+/// the local impact's crater. A quick run does the Earth for half an hour only and
+/// leaves out the two impacts (some 10 minutes each).
+fn planetary(md: &mut String, out: &Path, scale: usize) -> Result<()> {
+    let hours = if scale == 1 { 3.0 } else { 0.5 };
+    let text = include_str!("../../../scenarios/examples/earth_at_rest.toml");
+    writeln!(md, "## The undisturbed Earth (`scenarios/examples/earth_at_rest.toml`: PREM on the Murnaghan EOS, rings 100 km apart, monopole self-gravity; {hours} h)\n\nTarget (the planetary issue): speeds below 1 % of the local sound speed and the central density within 0.5 % over 3 hours.\n\n| time, s | largest speed / c | within 0.9 R | central density change |\n|---:|---:|---:|---:|")?;
+    match verification::earth_at_rest(text, "earth_at_rest.toml", 3600.0 * hours, 1800.0) {
+        Ok(r) => {
+            for &(t, all, inside, central) in &r.samples {
+                writeln!(md, "| {t:.0} | {all:.2e} | {inside:.2e} | {central:.1e} |")?;
+            }
+            let ok = r.samples.iter().all(|s| s.1 < 0.01 && s.3.abs() < 0.005) && hours >= 3.0;
+            writeln!(
+                md,
+                "\n{} particles; energy drift {:.1e} of the total. Target: {}\n",
+                r.particles,
+                r.energy_drift,
+                pass(ok)
+            )?;
+        }
+        Err(e) => writeln!(md, "\nfailed: {e}\n")?,
+    }
+    if scale > 1 {
+        return Ok(());
+    }
+    let impact = include_str!("../../../scenarios/gallery/earth_impact.toml");
+    writeln!(md, "## Seismology: the 55 km asteroid's wave at the Earth's surface (`scenarios/gallery/earth_impact.toml`)\n\nFirst arrivals: a station's radial velocity departs by 0.05 m/s from its undisturbed twin's (the Earth alone, run beside it); times from contact. Rays: through the Murnaghan EOS's bulk sound speed at rest, `hefp_core::rays`. PREM: TauP's P/PKIKP (`crates/core/data/travel_times.csv`). Target: the run within 3 % of the rays.\n\n| Δ, ° | run, s | rays (bulk sound), s | run / rays − 1 | PREM phase | PREM, s | run / PREM − 1 | peak departure, m/s |\n|---:|---:|---:|---:|---|---:|---:|---:|")?;
+    match verification::seismology(impact, "earth_impact.toml", 0.05) {
+        Ok(r) => {
+            let mut ok = true;
+            for a in &r.arrivals {
+                let cell = |v: Option<f64>| v.map_or("—".to_string(), |v| format!("{v:.0}"));
+                let ratio = |a: Option<f64>, b: Option<f64>| match (a, b) {
+                    (Some(a), Some(b)) => format!("{:+.1} %", 100.0 * (a / b - 1.0)),
+                    _ => "—".into(),
+                };
+                if let (Some(t), Some(b)) = (a.simulated, a.bulk_sound) {
+                    ok &= (t / b - 1.0).abs() <= 0.03;
+                }
+                let (phase, prem) = a.prem.clone().map_or(("—".to_string(), None), |(p, t)| (p, Some(t)));
+                writeln!(
+                    md,
+                    "| {:.0} | {} | {} | {} | {phase} | {} | {} | {:.0} |",
+                    a.distance_deg,
+                    cell(a.simulated),
+                    cell(a.bulk_sound),
+                    ratio(a.simulated, a.bulk_sound),
+                    cell(prem),
+                    ratio(a.simulated, prem),
+                    a.peak
+                )?;
+            }
+            seismology_charts(out, &r)?;
+            writeln!(md, "\n![first arrivals](seismology_first_arrivals.png)\n![record section](seismology_record_section.png)\n")?;
+            writeln!(md, "\n{} particles, {} s. Energy (kinetic + internal + gravitational) changed by {:.1e} of the impactor's kinetic energy ({:.1e} of the total); the twin's largest speed {:.2e} of its sound speed. Target (where both exist): {}\n", r.particles, r.end_time, r.energy_change_over_impact, r.energy_change_over_total, r.twin_max_speed, pass(ok))?;
+        }
+        Err(e) => writeln!(md, "\nfailed: {e}\n")?,
+    }
+    let local = include_str!("../../../scenarios/gallery/asteroid_ocean.toml");
+    writeln!(md, "## Transient crater of the 10 km asteroid into a 4 km ocean (`scenarios/gallery/asteroid_ocean.toml`)\n\nThe crater in the rock at the sea floor's level (−4 km), traced every 5 s; π-scaling (`shared/data/experiments.md`): 71 km in rock, 117 km in water. Target: within ±30 % of the rock's.\n\n| time, s | diameter, km | depth, km | volume, km³ |\n|---:|---:|---:|---:|")?;
+    match verification::crater(local, "asteroid_ocean.toml", &["crust", "mantle"], -4000.0, 5.0) {
+        Ok(r) => {
+            for s in &r.samples {
+                writeln!(
+                    md,
+                    "| {:.0} | {:.1} | {:.1} | {:.0} |",
+                    s.time,
+                    2e-3 * s.radius,
+                    1e-3 * s.depth,
+                    1e-9 * s.volume
+                )?;
+            }
+            let d = 2e-3 * r.transient.radius;
+            let ok = (d / 71.0 - 1.0).abs() <= 0.3;
+            writeln!(md, "\nTransient crater (largest volume): {d:.1} km across at {:.0} s (π-scaling: 71 km, formation about 48 s, in rock). Energy changed by {:.1e} of the impactor's. Target: {}\n\nPeak pressure on the axis against depth below the sea floor:\n\n| depth, km | peak pressure, GPa |\n|---:|---:|", r.transient.time, r.energy_change_over_impact, pass(ok))?;
+            for (depth, p) in r.peak_pressure.iter().step_by(2).take(20) {
+                writeln!(md, "| {:.1} | {:.1} |", 1e-3 * depth, 1e-9 * p)?;
+            }
+            writeln!(md, "\nThe planar impedance match at contact gives about 260 GPa for rock on water (`shared/data/experiments.md`).\n")?;
+        }
+        Err(e) => writeln!(md, "\nfailed: {e}\n")?,
+    }
     Ok(())
 }
 
@@ -809,5 +897,59 @@ fn efp(md: &mut String, out: &Path) -> Result<()> {
     )?;
     let &(_, v, l, d) = r.history.last().ok_or_else(|| anyhow!("no EFP sample"))?;
     writeln!(md, "\n![EFP speed](efp_speed.png)\n\nAt the end: {v:.0} m/s, L/D {:.2}. Range for copper under Octol or LX-14 (shared/data/experiments.md, ranges only): 1700–2500 m/s: {}\n", l / d, pass((1700.0..=2500.0).contains(&v)))?;
+    Ok(())
+}
+
+/// The seismology section's two pictures: first arrivals against distance beside the
+/// rays and PREM, and the record section of the stations' seismograms.
+pub fn seismology_charts(out: &Path, r: &verification::SeismologyResult) -> Result<()> {
+    let pick = |f: &dyn Fn(&verification::Arrival) -> Option<f64>| -> (Vec<f64>, Vec<f64>) {
+        r.arrivals.iter().filter_map(|a| f(a).map(|t| (a.distance_deg, t / 60.0))).unzip()
+    };
+    let (rx, ry) = pick(&|a| a.simulated);
+    let (bx, by) = pick(&|a| a.bulk_sound);
+    let (px, py) = pick(&|a| a.prem.as_ref().map(|p| p.1));
+    chart(
+        &out.join("seismology_first_arrivals.png"),
+        "First arrivals of the 55 km impact's wave at the Earth's surface",
+        "angular distance from the impact [°]",
+        "first arrival after contact [min]",
+        &[
+            lineplot::Series { label: "PREM P / PKIKP (TauP)", x: &px, y: &py, style: lineplot::SeriesStyle::Line },
+            lineplot::Series {
+                label: "rays, the EOS's bulk sound",
+                x: &bx,
+                y: &by,
+                style: lineplot::SeriesStyle::Points,
+            },
+            lineplot::Series { label: "hefp", x: &rx, y: &ry, style: lineplot::SeriesStyle::Points },
+        ],
+    )?;
+    // The record section: each station's seismogram at its distance, scaled to
+    // its own peak (4° of the axis).
+    let traces: Vec<(Vec<f64>, Vec<f64>)> = r
+        .arrivals
+        .iter()
+        .map(|a| {
+            let scale = if a.peak > 0.0 { 4.0 / a.peak } else { 0.0 };
+            a.seismogram.iter().map(|&(t, u)| (t / 60.0, a.distance_deg + scale * u)).unzip()
+        })
+        .collect();
+    let mut section: Vec<lineplot::Series> =
+        traces.iter().map(|(x, y)| lineplot::Series { label: "", x, y, style: lineplot::SeriesStyle::Line }).collect();
+    let (ay, ax): (Vec<f64>, Vec<f64>) = rx.iter().zip(&ry).map(|(&d, &t)| (d, t)).unzip();
+    section.push(lineplot::Series {
+        label: "first arrival picked",
+        x: &ax,
+        y: &ay,
+        style: lineplot::SeriesStyle::Points,
+    });
+    chart(
+        &out.join("seismology_record_section.png"),
+        "Radial ground velocity less the undisturbed Earth's, each trace scaled to its peak",
+        "time after contact [min]",
+        "angular distance [°]",
+        &section,
+    )?;
     Ok(())
 }

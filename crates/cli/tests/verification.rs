@@ -399,3 +399,20 @@ fn an_ocean_over_a_granite_crust_stays_at_rest() {
     let weight = 9.81 * (1025.0 * 4000.0 + 2630.0 * (-depth - 4000.0));
     assert!(laid >= weight && laid < 1.02 * weight, "laid {laid} against the incompressible weight {weight}");
 }
+
+#[test]
+fn the_undisturbed_earth_stays_at_rest_for_half_an_hour() {
+    // `scenarios/examples/earth_at_rest.toml` (PREM on the Murnaghan EOS, 64 rings of
+    // 100 km, monopole self-gravity) for 1800 s, about two crossings of the radius at
+    // the sound speed. The bounds: speeds below 1 % of the local sound speed and
+    // the central density within 0.5 %. (Measured 0.40 % and 0.04 %; the 3 hours
+    // are `hefp verify`'s, where the surface does not hold, docs/verification.md.) The
+    // energy, with the gravitational, is conserved to 1e-7 of its magnitude.
+    let text = include_str!("../../../scenarios/examples/earth_at_rest.toml");
+    let r = verification::earth_at_rest(text, "earth_at_rest.toml", 1800.0, 600.0).expect("runs");
+    for &(t, all, _, central) in &r.samples {
+        assert!(all < 0.01, "t = {t} s: speed {all} of the sound speed");
+        assert!(central.abs() < 0.005, "t = {t} s: central density changed by {central}");
+    }
+    assert!(r.energy_drift.abs() < 1e-7, "energy drift {}", r.energy_drift);
+}
