@@ -405,9 +405,10 @@ fn the_undisturbed_earth_stays_at_rest_for_half_an_hour() {
     // `scenarios/examples/earth_at_rest.toml` (PREM on the Murnaghan EOS, 64 rings of
     // 100 km, monopole self-gravity) for 1800 s, about two crossings of the radius at
     // the sound speed. The bounds: speeds below 1 % of the local sound speed and
-    // the central density within 0.5 %. (Measured 0.40 % and 0.04 %; the 3 hours
-    // are `hefp verify`'s, where the surface does not hold, docs/verification.md.) The
-    // energy, with the gravitational, is conserved to 1e-7 of its magnitude.
+    // the central density within 0.5 %. (Measured at most 0.28 % and 0.03 %; the issue's
+    // 3 hours are `hefp verify`'s, where the surface holds for 75 minutes only,
+    // docs/verification.md.) The energy, with the gravitational, is conserved to 1e-7 of
+    // its magnitude.
     let text = include_str!("../../../scenarios/examples/earth_at_rest.toml");
     let r = verification::earth_at_rest(text, "earth_at_rest.toml", 1800.0, 600.0).expect("runs");
     for &(t, all, _, central) in &r.samples {
