@@ -810,15 +810,33 @@ fn regularise(p: &mut Particles, cells: &Cells, gas: &[bool]) {
     });
 }
 
+/// The largest internal energy, as a fraction of the kinetic, at which the dual-energy
+/// safeguard of [`advance`] may choose the internal-energy equation.
+const COLD_FRACTION: f64 = 0.1;
+
+/// The new specific internal energy (J/kg) from the total-energy equation's
+/// `from_total` and the internal-energy equation's `from_internal`, the particle's
+/// specific kinetic energy being `kinetic` (see [`advance`]).
+fn dual_energy(from_total: f64, from_internal: f64, kinetic: f64) -> f64 {
+    let cold_and_fast = from_internal < COLD_FRACTION * kinetic;
+    if from_total < 0.5 * from_internal && cold_and_fast {
+        from_internal
+    } else {
+        from_total
+    }
+}
+
 /// `out = start + dt · rate`, the rate being the mean of the given stages' rates; the
 /// positions move with the mean of the velocities at the start and at `end`.
 ///
 /// Energy: the specific total energy is advanced by the face work and the internal
 /// energy is the total less the new kinetic energy, so the sum over particles is
 /// conserved exactly by the time integration too. Where that difference would fall
-/// below half of what the internal-energy equation gives (cold matter moving fast, where
-/// the kinetic energy dwarfs the internal), the internal-energy equation is used
-/// instead (the usual dual-energy safeguard).
+/// below half of what the internal-energy equation gives, and the internal energy is
+/// below [`COLD_FRACTION`] of the kinetic (cold matter moving fast), the internal-energy
+/// equation is used instead (the usual dual-energy safeguard). Without the second
+/// condition the 55 km impactor's smallest ring by the axis, hot (4 × 10⁸ J/kg) and as
+/// fast, switched at contact and gained 10 % of the impact's energy.
 ///
 /// Density: a gas's is its cell's (`m/V`, set with the cells); a solid's follows the
 /// volume rate of its faces' interface velocities, `V' = V + Δt Σ_f A_f Δu_f` (seed
@@ -839,7 +857,7 @@ fn advance(out: &mut Particles, start: &Particles, end: &Particles, stages: &[&R
             let from_total =
                 start.e[i] + kinetic(start.vx[i], start.vy[i]) + dt * rate(|r| &r.de_total) - kinetic(*vx, *vy);
             let from_internal = start.e[i] + dt * rate(|r| &r.de);
-            *e = if from_total >= 0.5 * from_internal { from_total } else { from_internal };
+            *e = dual_energy(from_total, from_internal, kinetic(*vx, *vy));
             if !gas[i] {
                 let m = start.mass[i];
                 *rho = m / (m / start.rho[i] + dt * rate(|r| &r.dvolume));
@@ -929,4 +947,21 @@ fn grow_cracks(out: &mut Particles, start: &Particles, materials: &[Material], d
             }
         },
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::dual_energy;
+
+    #[test]
+    fn the_dual_energy_safeguard_takes_the_internal_equation_only_for_cold_fast_matter() {
+        // Cold and fast (1 kJ/kg moving at 1 km/s): the total less the kinetic energy is
+        // a small difference of large numbers, and the internal equation is taken.
+        assert_eq!(dual_energy(200.0, 1.0e3, 5.0e5), 1.0e3);
+        // The same disagreement in hot matter as fast as the 55 km impactor (4e8 J/kg
+        // at 20 km/s): the total-energy equation keeps the sum conserved.
+        assert_eq!(dual_energy(1.9e8, 4.2e8, 2.0e8), 1.9e8);
+        // Agreement within a half: the total-energy equation, cold or not.
+        assert_eq!(dual_energy(800.0, 1.0e3, 5.0e5), 800.0);
+    }
 }
