@@ -255,7 +255,7 @@ fn render(title: &str, x_label: &str, y_label: &str, series: &[Series], log_y: b
     })?;
     canvas.stroke_rect(left, top, right, bottom, m.line, black);
 
-    // Legend in the upper right corner of the plot.
+    // Legend in the corner of the plot that hides the fewest points (upper right first).
     let entries: Vec<(usize, &Series)> = series.iter().enumerate().filter(|(_, s)| !s.label.is_empty()).collect();
     if !entries.is_empty() {
         let labels: Vec<String> = entries.iter().map(|(_, s)| s.label.to_string()).collect();
@@ -264,8 +264,15 @@ fn render(title: &str, x_label: &str, y_label: &str, series: &[Series], log_y: b
         let sample_w = 36.0;
         let box_w = m.pad * 2.0 + sample_w + m.pad * 1.5 + text_w + m.pad * 2.0;
         let box_h = row * entries.len() as f64 + m.pad * 1.5;
-        let (bx1, by0) = (right - m.pad * 2.0, top + m.pad * 2.0);
-        let bx0 = bx1 - box_w;
+        let (x_left, x_right) = (left + m.pad * 2.0, right - m.pad * 2.0 - box_w);
+        let (y_top, y_bottom) = (top + m.pad * 2.0, bottom - m.pad * 2.0 - box_h);
+        let hidden = |&(x0, y0): &(f64, f64)| {
+            let inside = |x: &f64, y: &f64| (x0..=x0 + box_w).contains(&px(*x)) && (y0..=y0 + box_h).contains(&py(*y));
+            points().filter(|(x, y)| inside(x, y)).count()
+        };
+        let corners = [(x_right, y_top), (x_left, y_top), (x_right, y_bottom), (x_left, y_bottom)];
+        let (bx0, by0) = corners.into_iter().min_by_key(hidden).unwrap_or((x_right, y_top));
+        let bx1 = bx0 + box_w;
         canvas.fill_rect(bx0, by0, bx1, by0 + box_h, BACKGROUND);
         canvas.stroke_rect(bx0, by0, bx1, by0 + box_h, 1.0, [160, 160, 160]);
         let sample_x = bx0 + m.pad * 2.0;

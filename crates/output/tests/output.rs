@@ -391,6 +391,26 @@ fn line_plot_renders_series() {
 }
 
 #[test]
+fn the_legend_does_not_hide_points_in_the_upper_right() {
+    // Arrival times rise to the upper right corner, where the legend used to sit over
+    // the farthest stations: drawn with a legend, every marker stays visible beside
+    // the legend's own sample marker.
+    let dir = tempfile::tempdir().unwrap();
+    let x: Vec<f64> = (0..=36).map(|k| 5.0 * k as f64).collect();
+    let y: Vec<f64> = x.iter().map(|d| 2.0 + d / 10.0).collect();
+    let marker = Colormap::Qualitative.sample(0.0);
+    let marker_pixels = |label: &str| {
+        let path = dir.path().join("rising.png");
+        let series = [Series { label, x: &x, y: &y, style: SeriesStyle::Points }];
+        render_lines(&path, "Arrivals", "distance [°]", "time [min]", &series, false).unwrap();
+        read_rgb(&path).pixels().filter(|p| p.0 == marker).count()
+    };
+    let (bare, with_legend) = (marker_pixels(""), marker_pixels("a long legend entry for the arrivals"));
+    let one = bare / 37;
+    assert!(with_legend + one / 2 >= bare + one, "markers hidden: {with_legend} pixels with the legend, {bare} without");
+}
+
+#[test]
 fn field_labels_and_lookup() {
     let l = lattice(2, 1.0, 0.0, 0.0);
     let a = [1.0; 4];
