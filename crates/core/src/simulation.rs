@@ -854,10 +854,10 @@ fn advance(out: &mut Particles, start: &Particles, end: &Particles, stages: &[&R
             *vx = start.vx[i] + dt * rate(|r| &r.ax);
             *vy = start.vy[i] + dt * rate(|r| &r.ay);
             let kinetic = |u: f64, v: f64| 0.5 * (u * u + v * v);
-            let from_total =
-                start.e[i] + kinetic(start.vx[i], start.vy[i]) + dt * rate(|r| &r.de_total) - kinetic(*vx, *vy);
+            let new_kinetic = kinetic(*vx, *vy);
+            let from_total = start.e[i] + kinetic(start.vx[i], start.vy[i]) + dt * rate(|r| &r.de_total) - new_kinetic;
             let from_internal = start.e[i] + dt * rate(|r| &r.de);
-            *e = dual_energy(from_total, from_internal, kinetic(*vx, *vy));
+            *e = dual_energy(from_total, from_internal, new_kinetic);
             if !gas[i] {
                 let m = start.mass[i];
                 *rho = m / (m / start.rho[i] + dt * rate(|r| &r.dvolume));

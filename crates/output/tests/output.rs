@@ -407,7 +407,10 @@ fn the_legend_does_not_hide_points_in_the_upper_right() {
     };
     let (bare, with_legend) = (marker_pixels(""), marker_pixels("a long legend entry for the arrivals"));
     let one = bare / 37;
-    assert!(with_legend + one / 2 >= bare + one, "markers hidden: {with_legend} pixels with the legend, {bare} without");
+    assert!(
+        with_legend + one / 2 >= bare + one,
+        "markers hidden: {with_legend} pixels with the legend, {bare} without"
+    );
 }
 
 #[test]
