@@ -68,6 +68,23 @@ impl Material {
         self.eos.reference_density().is_none()
     }
 
+    /// Lowest pressure (Pa) the material's faces carry: its EOS's (a gas or a liquid
+    /// cannot pull), and the tension cut-off of its strength.
+    pub fn min_pressure(&self) -> f64 {
+        self.eos.min_pressure().max(self.tension_cutoff())
+    }
+
+    /// The most tension (a pressure, Pa) the material holds before it has failed, its
+    /// own pressure floored there as its faces' are: for rock the apex of its
+    /// Mohr–Coulomb line ([`crate::strength::mohr_coulomb::MohrCoulomb::tension_cutoff`]),
+    /// −∞ for anything else (a metal's spall is its cracks' business).
+    pub fn tension_cutoff(&self) -> f64 {
+        match &self.strength {
+            Strength::MohrCoulomb(m) => m.tension_cutoff(),
+            _ => f64::NEG_INFINITY,
+        }
+    }
+
     /// Initial density of an explosive (kg/m³), the ρ0 of its JWL products.
     pub fn initial_density(&self) -> Option<f64> {
         match self.eos {

@@ -398,7 +398,10 @@ impl Simulation {
                 let eos = mat.eos.with_rest_state(r0, p0, g0);
                 // The EOS and the strength read the solid between the cracks.
                 let (rho_s, f) = mat.cracked(rho, crack);
-                *p = mat.burnt(burn) * eos.pressure(rho_s, e);
+                // Failed rock is rubble: its own pressure, not only its faces', stops at
+                // its tension cut-off, or the Riemann states of its faces would meet
+                // the −27 GPa that an impactor's fragments reach at a quarter of ρ0.
+                *p = (mat.burnt(burn) * eos.pressure(rho_s, e)).max(mat.tension_cutoff());
                 *temperature = mat.temperature(e);
                 let cb = eos.sound_speed(rho_s, e);
                 *shear = if mat.strength.is_none() {
@@ -526,7 +529,7 @@ impl Simulation {
         let w = &mut self.work;
         let p = &self.particles;
         w.settings_min_pressure.clear();
-        w.settings_min_pressure.extend(p.material.iter().map(|&m| self.materials[m as usize].eos.min_pressure()));
+        w.settings_min_pressure.extend(p.material.iter().map(|&m| self.materials[m as usize].min_pressure()));
         w.stencils.build(&w.list, &w.points.x, &w.points.y);
         self.degenerate_stencils = w.stencils.degenerate.iter().filter(|&&d| d).count();
         w.points.update_states(p, &self.materials);

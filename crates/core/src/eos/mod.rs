@@ -166,7 +166,7 @@ impl Eos {
 
     /// Lowest pressure the material can carry (Pa): 0 for a gas (detonation products
     /// too), which cannot pull; a solid takes any tension (spall is the crack model's
-    /// business).
+    /// business, rock's failure its Mohr–Coulomb line's: `Material::min_pressure`).
     pub fn min_pressure(&self) -> f64 {
         match *self {
             // A liquid cavitates rather than pulls; so does the strengthless rock of a

@@ -15,7 +15,13 @@
 //! it turns the cold curve's slope negative below `η = 1 − A/(2B)` (0.92 for water),
 //! where codes that keep it cut the pressure off instead. Sound speed from
 //! `c² = ∂p/∂ρ|_E + (p/ρ²) ∂p/∂E|_ρ`, with the derivatives of each branch by hand. A liquid cavitates rather than pulls: the faces carry no tension
-//! (`Eos::min_pressure` is 0), while the particle's own pressure may go below zero.
+//! (`Eos::min_pressure` is 0), and its own pressure is floored at zero too: where
+//! Tillotson's formula gives tension (cold expansion, `A μ < 0`) the water has cavitated
+//! into a liquid–vapour mixture at its vapour pressure (2 kPa at 20 °C, taken as 0),
+//! which is pressureless and, by Wood's formula, has next to no sound speed (taken as 0).
+//! Left in, the tension reached −2 GPa in an impact's spray, and the hybrid branch's
+//! `∂p/∂E` term then made `c²` negative, so the spray's faces had no impedance to resist
+//! the pressure jumps between its particles.
 //!
 //! Units: A, B in Pa; E0, E_iv, E_cv in J/kg; a, b, α, β dimensionless; ρ0 in kg/m³.
 
@@ -65,7 +71,19 @@ impl Tillotson {
         (p, dp_drho, dp_de)
     }
 
+    /// The pressure and its derivatives, with cavitation: where the formula gives
+    /// tension the water is a pressureless mixture.
     fn state(&self, rho: f64, e: f64) -> State {
+        let s = self.branches(rho, e);
+        if s.0 < 0.0 {
+            (0.0, 0.0, 0.0)
+        } else {
+            s
+        }
+    }
+
+    /// Tillotson's formula in its four regions.
+    fn branches(&self, rho: f64, e: f64) -> State {
         if rho >= self.rho0 || e <= self.e_iv {
             return self.compressed(rho, e);
         }
@@ -148,7 +166,7 @@ mod tests {
     #[test]
     fn the_hybrid_joins_its_branches_and_energy_inverts_pressure() {
         let rho = 600.0;
-        let at = |e: f64| WATER.pressure(rho, e);
+        let at = |e: f64| WATER.branches(rho, e).0;
         let eps = 1e-3;
         assert!(
             (at(WATER.e_iv + eps) - WATER.compressed(rho, WATER.e_iv).0).abs() < 1e-3 * at(WATER.e_iv).abs().max(1.0)
@@ -160,5 +178,17 @@ mod tests {
             let p = WATER.pressure(rho, e);
             assert!((WATER.energy(rho, p) / e - 1.0).abs() < 1e-9, "ρ {rho}, E {e}");
         }
+    }
+
+    #[test]
+    fn cold_expanded_water_cavitates_to_a_pressureless_mixture() {
+        // Half density and E < E_iv: the formula gives A μ ≈ −1.1 GPa of tension, and
+        // just above E_iv (the hybrid) its c² is negative; cavitated, both are zero.
+        for e in [1.0e5, 4.3e5] {
+            assert!(WATER.branches(499.0, e).0 < -5.0e8, "E {e}: the formula's tension");
+            assert_eq!((WATER.pressure(499.0, e), WATER.sound_speed(499.0, e)), (0.0, 0.0));
+        }
+        // Where the formula gives pressure the floor leaves it alone.
+        assert_eq!(WATER.pressure(1100.0, 1.0e5), WATER.branches(1100.0, 1.0e5).0);
     }
 }

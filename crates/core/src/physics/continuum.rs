@@ -371,29 +371,43 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                         g[0][j] * dx + g[1][j] * dy - wj,
                         pts.p[j] - pi - 0.5 * (wi + wj),
                     );
-                    let (a, b) = (a + 0.5 * wi, b + 0.5 * wj);
-                    // In a pair moving apart, at most RECONSTRUCTION ρc² either way: a cold,
-                    // thin particle expanding beside a steep rise of pressure must not see the
-                    // neighbour's pressure at its own face, or it would do more work than its
-                    // internal energy holds. (In a pair closing, the shock's heating rules.)
-                    let apart = (pts.vx[j] - vxi) * dx + (pts.vy[j] - vyi) * dy > 0.0;
-                    if apart {
-                        let ci = RECONSTRUCTION * pts.rho[i] * pts.c[i].powi(2);
-                        let cj = RECONSTRUCTION * pts.rho[j] * pts.c[j].powi(2);
-                        // max/min, not clamp: a broken state (negative density) must
-                        // reach the health check, not panic here.
-                        pl += a.max(-ci).min(ci);
-                        pr -= b.max(-cj).min(cj);
-                    } else {
-                        pl += a;
-                        pr -= b;
-                    }
+                    let (dpl, dpr) = (a + 0.5 * wi, b + 0.5 * wj);
                     let (a, b) = half(g[2][i] * dx + g[3][i] * dy, g[2][j] * dx + g[3][j] * dy, vxr - vxl);
                     vxl += a;
                     vxr -= b;
                     let (a, b) = half(g[4][i] * dx + g[5][i] * dy, g[4][j] * dx + g[5][j] * dy, vyr - vyl);
                     vyl += a;
                     vyr -= b;
+                    // The reconstructed pressures. In a pair moving apart, at most
+                    // RECONSTRUCTION ρc² either way: a cold, thin particle expanding
+                    // beside a steep rise of pressure must not see the neighbour's
+                    // pressure at its own face, or it would do more work than its
+                    // internal energy holds. In a pair closing, a shock's heating rules
+                    // and nothing is bounded, unless both sides are pressureless (c = 0:
+                    // cavitated water, cold dust): their face's impedance is then only
+                    // the viscosity's ρ q₂ s w/2, and a jump reconstructed there (its two
+                    // weights ρ g⃗·d differing) drove a spray's face at 10⁶ m/s. There
+                    // the bound is RECONSTRUCTION ρ (q₂ s w/2)², w the approach of the
+                    // reconstructed velocities, so that the jump moves the face by at
+                    // most about w.
+                    let apart = (pts.vx[j] - vxi) * dx + (pts.vy[j] - vyi) * dy > 0.0;
+                    let w = ((vxl - vxr) * nx + (vyl - vyr) * ny).max(0.0);
+                    let pressureless = pts.c[i] == 0.0 && pts.c[j] == 0.0;
+                    let bound = |k: usize| {
+                        let speed = if apart {
+                            pts.c[k]
+                        } else if pressureless {
+                            set.viscosity.quadratic * 0.5 * pts.shock_slope[k] * w
+                        } else {
+                            f64::INFINITY
+                        };
+                        RECONSTRUCTION * pts.rho[k] * speed * speed
+                    };
+                    let (ci, cj) = (bound(i), bound(j));
+                    // max/min, not clamp: a broken state (negative density) must
+                    // reach the health check, not panic here.
+                    pl += dpl.max(-ci).min(ci);
+                    pr -= dpr.max(-cj).min(cj);
                 }
                 let ui = vxi * nx + vyi * ny;
                 let left = Side { p: pl, u: vxl * nx + vyl * ny, rho: pts.rho[i], c: pts.c[i], s: pts.shock_slope[i] };

@@ -7,7 +7,12 @@
 //!
 //! `C0` the cohesion (Pa), `α_f` the slope of the yield line against the pressure
 //! (dimensionless), `Y_vm` the von Mises limit (Pa). Rock in tension below
-//! `p = −C0/α_f` holds no shear. The return onto the surface is the exact relaxation
+//! `p = −C0/α_f` holds no shear, and no more tension either: there it has failed, and
+//! its pressure and its faces' stop at that tension (`Material::tension_cutoff`; the
+//! tension cut-off that geomechanics codes put on a Mohr–Coulomb material, which may
+//! not exceed the line's apex). Without it a 10 km impact's granite ejecta held
+//! −1.5 GPa at 0.57 ρ0 across kilometres of empty cell, were drawn to the axis at
+//! 7 km/s and collapsed. The return onto the surface is the exact relaxation
 //! of [`super::plasticity`] at the particle's pressure: as η → 0, the radial return.
 //! The shear modulus is constant.
 
@@ -30,6 +35,16 @@ impl MohrCoulomb {
     /// Yield stress (Pa) at pressure `p` (Pa).
     pub fn yield_stress(&self, p: f64) -> f64 {
         (self.cohesion + self.friction * p).min(self.von_mises_limit).max(0.0)
+    }
+
+    /// The most tension (a pressure, Pa, ≤ 0) the rock carries: the apex `−C0/α_f` of
+    /// the yield line (−∞ for a line without friction).
+    pub fn tension_cutoff(&self) -> f64 {
+        if self.friction > 0.0 {
+            -self.cohesion / self.friction
+        } else {
+            f64::NEG_INFINITY
+        }
     }
 
     pub fn validate(&self) -> Result<(), String> {
@@ -84,6 +99,14 @@ mod tests {
                 assert!((r[c] - k * s[c]).abs() <= 1e-9 * s[c].abs(), "component {c} turned");
             }
         }
+    }
+
+    #[test]
+    fn rock_carries_no_tension_beyond_the_apex_of_its_line() {
+        // C0 = 10 MPa, α_f = 2: the line reaches zero strength at −5 MPa.
+        assert_eq!(GRANITE.tension_cutoff(), -5e6);
+        assert_eq!(GRANITE.yield_stress(GRANITE.tension_cutoff()), 0.0);
+        assert_eq!(MohrCoulomb { friction: 0.0, ..GRANITE }.tension_cutoff(), f64::NEG_INFINITY);
     }
 
     #[test]
