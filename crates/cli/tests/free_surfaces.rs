@@ -40,9 +40,9 @@ fn cavitated_water_falls_freely_as_a_pressureless_spray() {
     // g = 9.81 m/s²: in Tillotson's cold expansion (A μ of −1.3 and −0.7 GPa) the water
     // has cavitated into a pressureless mixture, so every particle falls freely, each
     // block keeps its density and no energy appears. Before the cavitation floor it
-    // pulled itself together under that tension; before the reconstruction's bound
-    // followed the approach, the two weights ρ g⃗·d differing at the blocks' seam drove
-    // its faces at thousands of m/s (the spray of the 10 km ocean impact).
+    // pulled itself together under that tension; before a closing pressureless pair's
+    // reconstruction was bounded, the two weights ρ g⃗·d differing at the blocks' seam
+    // drove its faces through zero volume by step 4 (the spray of the 10 km ocean impact).
     let text = r#"[run]
 geometry = "planar"
 end_time = 10.0
