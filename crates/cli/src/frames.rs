@@ -5,7 +5,7 @@ use hefp_core::Simulation;
 use hefp_output::{Field, FieldData, Frame};
 
 /// Every field a run can write: (name, unit, description).
-pub const FIELDS: [(&str, &str, &str); 23] = [
+pub const FIELDS: [(&str, &str, &str); 24] = [
     ("rho", "kg/m^3", "density"),
     ("p", "Pa", "pressure"),
     ("e", "J/kg", "specific internal energy"),
@@ -16,7 +16,7 @@ pub const FIELDS: [(&str, &str, &str); 23] = [
     ("material", "-", "material index"),
     ("body", "-", "body index (bodies meet at free-slip contacts)"),
     ("id", "-", "particle id"),
-    ("temperature", "K", "temperature, 300 K + E/c_v (300 K without a specific heat)"),
+    ("temperature", "K", "temperature: 300 K + E/c_v in a solid, E/c_v in a gas (300 K without a specific heat)"),
     ("plastic_strain", "-", "equivalent plastic strain"),
     ("crack_volume", "m^3/kg", "specific crack volume V_C (porosity ρ V_C)"),
     ("ductile_damage", "-", "ductile damage D, 0 to 1: plastic strain over the fracture strain"),
@@ -29,6 +29,7 @@ pub const FIELDS: [(&str, &str, &str); 23] = [
     ("light_time", "s", "when the detonation front reaches the particle (-1: never, or inert)"),
     ("overpressure", "Pa", "pressure less the undisturbed p0 of a planet's particle (the pressure elsewhere)"),
     ("radial_velocity", "m/s", "velocity away from the self-gravity's centre (from the origin without one)"),
+    ("bphi", "T", "magnetic field B_phi (B_z in planar runs); 0 without MHD"),
 ];
 
 /// Derived per-particle arrays that are not stored in the particle state.
@@ -127,6 +128,7 @@ pub fn frame<'a>(sim: &'a Simulation, d: &'a Derived, names: &[String]) -> Frame
             "light_time" => FieldData::Scalar(&d.light),
             "overpressure" => FieldData::Scalar(&d.overpressure),
             "radial_velocity" => FieldData::Scalar(&d.radial_velocity),
+            "bphi" => FieldData::Scalar(&p.bphi),
             _ => FieldData::Scalar(&d.id),
         };
         fields.push(Field { name, unit, data });

@@ -5,6 +5,7 @@ pub mod bench;
 pub mod frames;
 pub mod materials;
 pub mod ordnance;
+pub mod pinch;
 pub mod replot;
 pub mod run;
 pub mod verification;

@@ -45,6 +45,9 @@ enum Command {
         /// Coarser resolutions (as in the test suite).
         #[arg(long)]
         quick: bool,
+        /// Run one section only: mhd.
+        #[arg(long)]
+        only: Option<String>,
     },
     /// Draw one output of a run again: any field, any time.
     Plot {
@@ -104,7 +107,7 @@ fn main() {
         Some(Command::Run { restart: Some(dir), .. }) => restart(&dir, verbosity),
         Some(Command::Run { file, out, restart: None }) => run_scenario(file.as_deref(), &out, verbosity),
         Some(Command::Check { file }) => check(&file),
-        Some(Command::Verify { out, quick }) => hefp::verify::run(&out, quick),
+        Some(Command::Verify { out, quick, only }) => hefp::verify::run(&out, quick, only.as_deref()),
         Some(Command::Bench { sizes, steps, problems, threads }) => {
             hefp::bench::run(&problems, &sizes, &threads, steps)
         }

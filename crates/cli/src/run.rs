@@ -178,7 +178,7 @@ impl Writer<'_> {
         let (dt, limit) = sim.last_dt.map_or((0.0, "none"), |c| (c.dt, c.limit.name()));
         let _ = writeln!(
             self.csv,
-            "{:.9e},{},{:.6e},{},{},{:.12e},{:.12e},{:.12e},{:.12e},{:.12e},{:.12e},{},{},{},{:.6e},{:.12e}",
+            "{:.9e},{},{:.6e},{},{},{:.12e},{:.12e},{:.12e},{:.12e},{:.12e},{:.12e},{},{},{},{:.6e},{:.12e},{:.12e},{:.12e}",
             sim.time,
             sim.step,
             dt,
@@ -194,7 +194,9 @@ impl Writer<'_> {
             sim.cloud_counts.removed,
             sim.degenerate_stencils,
             sim.floor_energy,
-            t.gravitational
+            t.gravitational,
+            t.magnetic,
+            t.driven
         );
     }
 }
@@ -204,7 +206,7 @@ impl Writer<'_> {
 pub const FRAGMENTS_HEADER: &str = "time_s,fragment,piece,particles,mass,x_m,y_m,vx_m_s,vy_m_s\n";
 
 pub const CSV_HEADER: &str =
-    "time_s,step,dt_s,dt_limit,particles,mass,momentum_x,momentum_y,kinetic_J,internal_J,total_J,inserted,removed,degenerate_stencils,floor_J,gravitational_J\n";
+    "time_s,step,dt_s,dt_limit,particles,mass,momentum_x,momentum_y,kinetic_J,internal_J,total_J,inserted,removed,degenerate_stencils,floor_J,gravitational_J,magnetic_J,driven_J\n";
 
 /// Where a run starts: a new simulation, or a checkpoint.
 pub enum Start {
@@ -375,8 +377,11 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
             "kinetic_J": totals.kinetic,
             "internal_J": totals.internal,
             "gravitational_J": totals.gravitational,
+            "magnetic_J": totals.magnetic,
+            "driven_J": totals.driven,
             "total_energy_J": totals.energy(),
-            "energy_drift_relative": (totals.energy() - initial.energy()) / initial.energy(),
+            "energy_drift_relative": (totals.balance() - initial.balance())
+                / if totals.driven == 0.0 { initial.energy() } else { initial.energy().abs().max(totals.driven.abs()) },
             "mass_drift_relative": (totals.mass - initial.mass) / initial.mass,
             "inserted": sim.cloud_counts.inserted,
             "removed": sim.cloud_counts.removed,
@@ -398,10 +403,15 @@ fn conservation_plot(dir: &Path, csv: &str) -> Result<()> {
     // of its initial total and the most kinetic plus internal energy the run held, so
     // that a body starting with zero energy (a solid at rest) still has a scale.
     let turnover = rows.iter().map(|r| r[8].abs() + r[9].abs()).filter(|v| v.is_finite()).fold(0.0, f64::max);
+    // The energy a magnetic drive delivered (driven_J) is taken off the total.
+    let value = |r: &Vec<f64>, k: usize| if k == 10 { r[10] - r.get(17).copied().unwrap_or(0.0) } else { r[k] };
     let drift = |k: usize, scale: f64| -> Vec<f64> {
-        rows.iter().map(|r| if scale > 0.0 { ((r[k] - first[k]) / scale).abs().max(1e-17) } else { 1e-17 }).collect()
+        rows.iter()
+            .map(|r| if scale > 0.0 { ((value(r, k) - value(first, k)) / scale).abs().max(1e-17) } else { 1e-17 })
+            .collect()
     };
-    let (energy, mass) = (drift(10, first[10].abs().max(turnover)), drift(5, first[5].abs()));
+    let driven = rows.iter().map(|r| r.get(17).copied().unwrap_or(0.0).abs()).fold(0.0, f64::max);
+    let (energy, mass) = (drift(10, first[10].abs().max(turnover).max(driven)), drift(5, first[5].abs()));
     lineplot::render_lines(
         &dir.join("conservation.png"),
         "conservation: |relative drift| of the totals",

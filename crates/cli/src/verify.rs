@@ -39,10 +39,24 @@ fn pass(ok: bool) -> &'static str {
     }
 }
 
-pub fn run(out: &Path, quick: bool) -> Result<()> {
+/// The sections `--only` may name.
+pub const SECTIONS: [&str; 1] = ["mhd"];
+
+pub fn run(out: &Path, quick: bool, only: Option<&str>) -> Result<()> {
     std::fs::create_dir_all(out)?;
     let mut md = String::from("# hefp verification report\n\n");
     let scale = if quick { 2 } else { 1 };
+    match only {
+        None => {}
+        Some("mhd") => {
+            mhd(&mut md, out, scale)?;
+            atomic::write(&out.join("report.md"), md.as_bytes())?;
+            print!("{md}");
+            eprintln!("report written to {}", out.join("report.md").display());
+            return Ok(());
+        }
+        Some(other) => return Err(anyhow!("unknown section `{other}`: --only takes {}", SECTIONS.join(", "))),
+    }
 
     // Sod.
     let sods: Vec<_> =
@@ -302,6 +316,8 @@ pub fn run(out: &Path, quick: bool) -> Result<()> {
     shaped_charge(&mut md, out)?;
     atomic::write(&out.join("report.md"), md.as_bytes())?;
     efp(&mut md, out)?;
+    atomic::write(&out.join("report.md"), md.as_bytes())?;
+    mhd(&mut md, out, scale)?;
     atomic::write(&out.join("report.md"), md.as_bytes())?;
     print!("{md}");
     eprintln!("report written to {}", out.join("report.md").display());
@@ -951,5 +967,107 @@ pub fn seismology_charts(out: &Path, r: &verification::SeismologyResult) -> Resu
         "angular distance [°]",
         &section,
     )?;
+    Ok(())
+}
+
+/// The MHD issue's problems (ideal MHD): the fast wave, the pinch equilibria, the
+/// implosion against the snowplow model.
+fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
+    writeln!(md, "## Fast magnetosonic wave (planar, γ = 5/3, c = v_A = 1 m/s across B_z, λ = 1 m periodic, 2 periods)\n\nPhase speed from the zero crossings of the standing wave's amplitude; exact √(c² + v_A²). Frozen flux: the largest change of any particle's B/ρ (Φ/m in planar runs). Target: within 1 % at 32 particles per wavelength.\n\n| particles per wavelength | speed, m/s | exact | error | frozen flux |\n|---:|---:|---:|---:|---:|")?;
+    let mut ok = true;
+    for n in [16, 32, 64 / scale] {
+        let r = crate::pinch::fast_wave(n)?;
+        let err = r.speed / r.exact - 1.0;
+        if n == 32 {
+            ok &= err.abs() < 0.01 && r.frozen_flux < 1e-12;
+        }
+        writeln!(md, "| {n} | {:.5} | {:.5} | {:+.2} % | {:.1e} |", r.speed, r.exact, 100.0 * err, r.frozen_flux)?;
+    }
+    writeln!(md, "\nTarget: {}\n", pass(ok))?;
+    writeln!(md, "## Z-pinch equilibria at rest (ρ0 = 1 kg/m³ on the axis, a = 2 mm, I = 1 MA, γ = 5/3; 4 rows periodic in z; 10 Alfvén transit times a/v_A = 44.8 ns, v_A from μ0 I/(4π a) and ρ0)\n\nThe free surface carries the field of the current inside it and, for Bennett's, a halo at the profile's edge pressure. Drift: the largest mass-weighted L1 departure of the density from the profile, sampled every transit time. Energy: kinetic + internal + magnetic − delivered, change over the initial. Target: drift below 1 %.\n\n| profile | out to | particles across a | particles | density drift | largest speed / v_A | energy change | flux change |\n|---|---:|---:|---:|---:|---:|---:|---:|")?;
+    let mut ok = true;
+    for (bennett, outer, ns) in
+        [(true, 2.0, [10, 20, 40 / scale]), (true, 3.0, [20, 20, 20]), (false, 1.0, [10, 20, 40 / scale])]
+    {
+        let mut done = Vec::new();
+        for n in ns {
+            if done.contains(&n) {
+                continue;
+            }
+            done.push(n);
+            let name = if bennett { "Bennett" } else { "uniform current" };
+            match crate::pinch::equilibrium(bennett, n, outer, 4, 10.0) {
+                Ok(r) => {
+                    if n == 20 {
+                        ok &= r.density_drift < 0.01;
+                    }
+                    writeln!(
+                        md,
+                        "| {name} | {outer} a | {n} | {} | {:.2} % | {:.1e} | {:.1e} | {:.0e} |",
+                        r.particles,
+                        100.0 * r.density_drift,
+                        r.max_speed,
+                        r.energy_change,
+                        r.flux_change
+                    )?;
+                }
+                Err(e) => {
+                    ok = false;
+                    writeln!(md, "| {name} | {outer} a | {n} | failed: {} | | | | |", e.to_string().replace('|', "/"))?;
+                }
+            }
+        }
+    }
+    writeln!(md, "\nTarget at 20 particles across a: {}\n", pass(ok))?;
+    writeln!(md, "## Implosion of the seed's column without its neck against the snowplow model (R0 = 2.5 cm, ρ0 = 0.1 kg/m³, the seed's current; 4 rows periodic in z)\n\nRadius: the outermost ring of particles plus half a spacing. Error: the largest |R/R_snowplow − 1| while the snowplow's sheet is beyond 0.1 R0 (1.01 µs). The snowplow's sheet holds all the gas it sweeps: γ = 5/3 shocks it only fourfold, and the thick shell's pressure slows it; γ = 1.01 (compression 201) is the snowplow's limit. Target (the seed's gas): within 15 % until stagnation.\n\n| γ | particles across R0 | error until 0.1 R0 | error until 0.2 R0 | R/R_snowplow at 0.5 µs | energy balance over delivered |\n|---:|---:|---:|---:|---:|---:|")?;
+    let mut ok = true;
+    let mut curves = Vec::new();
+    for (gamma, label) in [(5.0 / 3.0, "5/3"), (1.01, "1.01")] {
+        for n in [50, 100 / scale] {
+            let text = crate::pinch::column_text(n, 4, 1.05e-6, gamma);
+            let r = crate::pinch::implosion(&text, "column.toml", 1.05e-6, 1e-8)?;
+            let until = |fraction: f64| {
+                r.trajectory
+                    .iter()
+                    .filter(|s| s.2 > fraction * 0.025)
+                    .map(|s| (s.1 / s.2 - 1.0).abs())
+                    .fold(0.0, f64::max)
+            };
+            let mid = r.trajectory.iter().find(|s| (s.0 - 0.5e-6).abs() < 1e-12).map_or(f64::NAN, |s| s.1 / s.2);
+            if label == "5/3" && n == 100 / scale {
+                ok &= r.worst < 0.15;
+            }
+            writeln!(
+                md,
+                "| {label} | {n} | {:.1} % | {:.1} % | {:.3} | {:.1e} |",
+                100.0 * r.worst,
+                100.0 * until(0.2),
+                mid,
+                r.energy_change
+            )?;
+            if n == 100 / scale {
+                curves.push((label, r.trajectory));
+            }
+        }
+    }
+    writeln!(md, "\nTarget: {}\n", pass(ok))?;
+    let to_us = |v: &[(f64, f64, f64)], k: usize| -> (Vec<f64>, Vec<f64>) {
+        v.iter().map(|s| (1e6 * s.0, 1e3 * if k == 1 { s.1 } else { s.2 })).unzip()
+    };
+    let (sx, sy) = to_us(&curves[0].1, 2);
+    let (ax, ay) = to_us(&curves[0].1, 1);
+    let (bx, by) = to_us(&curves[1].1, 1);
+    chart(
+        &out.join("pinch_snowplow.png"),
+        "pinch radius against the snowplow model (seed's current, R0 = 2.5 cm)",
+        "t [µs]",
+        "R [mm]",
+        &[
+            lineplot::Series { label: "snowplow", x: &sx, y: &sy, style: lineplot::SeriesStyle::Line },
+            lineplot::Series { label: "hefp, γ = 5/3", x: &ax, y: &ay, style: lineplot::SeriesStyle::Points },
+            lineplot::Series { label: "hefp, γ = 1.01", x: &bx, y: &by, style: lineplot::SeriesStyle::Points },
+        ],
+    )?;
+    writeln!(md, "![pinch radius against the snowplow](pinch_snowplow.png)\n")?;
     Ok(())
 }

@@ -87,6 +87,11 @@ pub fn merged(a: ParticleInit, b: ParticleInit) -> ParticleInit {
         },
         rest_p: (a.mass * a.rest_p + b.mass * b.rest_p) / m,
         rest_gamma: (a.mass * a.rest_gamma + b.mass * b.rest_gamma) / m,
+        // The fluxes through the two cells add; the field and magnetic energy are the
+        // merged cell's, set with it (the internal energy takes the difference).
+        flux: a.flux + b.flux,
+        bphi: (a.mass * a.bphi + b.mass * b.bphi) / m,
+        emag: (a.mass * a.emag + b.mass * b.emag) / m,
     }
 }
 
@@ -100,8 +105,15 @@ pub fn split(a: ParticleInit, ex: f64, ey: f64, behind: f64, d: f64) -> [Particl
     // Offsets −d(1−f) and +d f keep the centre of mass where it was.
     let (db, da) = (d * (1.0 - behind), d * behind);
     [
-        ParticleInit { mass: behind * a.mass, h, x: a.x - db * ex, y: a.y - db * ey, ..a },
-        ParticleInit { mass: a.mass - behind * a.mass, h, x: a.x + da * ex, y: a.y + da * ey, ..a },
+        ParticleInit { mass: behind * a.mass, flux: behind * a.flux, h, x: a.x - db * ex, y: a.y - db * ey, ..a },
+        ParticleInit {
+            mass: a.mass - behind * a.mass,
+            flux: a.flux - behind * a.flux,
+            h,
+            x: a.x + da * ex,
+            y: a.y + da * ey,
+            ..a
+        },
     ]
 }
 

@@ -20,6 +20,13 @@ pub struct Totals {
     /// without gravity, and as [`Totals::of`] leaves it: see `Simulation::totals`).
     #[serde(default)]
     pub gravitational: f64,
+    /// Magnetic energy `Σ B² V/(2μ0)` of the particles (J; J/m planar).
+    #[serde(default)]
+    pub magnetic: f64,
+    /// Energy delivered by the magnetic drive through the free surfaces since the
+    /// start ([`crate::mhd`]; zero as [`Totals::of`] leaves it: see `Simulation::totals`).
+    #[serde(default)]
+    pub driven: f64,
 }
 
 impl Totals {
@@ -32,12 +39,18 @@ impl Totals {
             t.momentum_y += m * p.vy[i];
             t.kinetic += 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
             t.internal += m * p.e[i];
+            t.magnetic += m * p.emag[i];
         }
         t
     }
 
-    /// Kinetic, internal and gravitational energy.
+    /// Kinetic, internal, gravitational and magnetic energy.
     pub fn energy(&self) -> f64 {
-        self.kinetic + self.internal + self.gravitational
+        self.kinetic + self.internal + self.gravitational + self.magnetic
+    }
+
+    /// The energy less what the drive delivered: conserved.
+    pub fn balance(&self) -> f64 {
+        self.energy() - self.driven
     }
 }

@@ -15,6 +15,7 @@ pub mod fragments;
 pub mod geometry;
 pub mod gravity;
 pub mod material;
+pub mod mhd;
 pub mod neighbours;
 pub mod order;
 pub mod particles;

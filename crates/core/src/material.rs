@@ -1,7 +1,8 @@
 //! A material: a name and its constitutive models: an EOS, a strength model with the
 //! viscosity of its plastic flow, and the specific heat that gives the temperature
-//! `T = 300 K + E/c_v` (E measured from the reference state at 300 K, cold energy
-//! neglected: spec §3's first approximation), a crack model ([`crate::damage`]), and
+//! `T = 300 K + E/c_v` in a solid (E measured from the reference state at 300 K, cold
+//! energy neglected: spec §3's first approximation) and `T = E/c_v` in a gas (a plasma's
+//! one-temperature ideal gas, spec §5), a crack model ([`crate::damage`]), and
 //! for an explosive its detonation ([`crate::burn`]), whose products the EOS describes.
 //!
 //! [`presets`] is the material library: named materials with every parameter, its unit
@@ -58,7 +59,10 @@ impl Material {
     /// Temperature (K) at specific internal energy `e` (J/kg); room temperature
     /// without a specific heat.
     pub fn temperature(&self, e: f64) -> f64 {
-        self.specific_heat.map_or(ROOM_TEMPERATURE, |cv| ROOM_TEMPERATURE + e / cv)
+        // A gas's energy is measured from absolute zero (an ideal gas's E = c_v T), a
+        // solid's from its reference state at room temperature.
+        let base = if self.is_gas() { 0.0 } else { ROOM_TEMPERATURE };
+        self.specific_heat.map_or(ROOM_TEMPERATURE, |cv| base + e / cv)
     }
 
     /// Whether this is a gas: an EOS without a reference density (a solid's energy is

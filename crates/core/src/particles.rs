@@ -11,7 +11,9 @@
 //! modulus μ (Pa) and the temperature T (K); explosives their burn fraction F and
 //! lighting time (s, +∞ where no detonator reaches), [`crate::burn`]; a planet's
 //! particles their undisturbed density, pressure and Grüneisen parameter (the
-//! Murnaghan EOS's reference state, [`crate::eos::Eos::with_rest_state`]).
+//! Murnaghan EOS's reference state, [`crate::eos::Eos::with_rest_state`]); in MHD runs
+//! the magnetic flux Φ through the particle's cell (T m²), its field B_φ = Φ/a (T) and
+//! specific magnetic energy (J/kg), [`crate::mhd`].
 //!
 //! Fields are added in one place: the list in [`Particles::scalar_fields_mut`] drives
 //! copying, removal and reordering, so a new field (stress, crack volume, B_φ, T_e, …)
@@ -60,6 +62,15 @@ pub struct Particles {
     pub rest_p: Vec<f64>,
     #[serde(default)]
     pub rest_gamma: Vec<f64>,
+    /// Magnetic flux through the cell's in-plane area (T m²), conserved in ideal MHD;
+    /// the field B_φ (B_z planar) = flux/area (T) and the specific magnetic energy
+    /// B²V/(2μ0 m) (J/kg), both set with the cells ([`crate::mhd`]).
+    #[serde(default)]
+    pub flux: Vec<f64>,
+    #[serde(default)]
+    pub bphi: Vec<f64>,
+    #[serde(default)]
+    pub emag: Vec<f64>,
     /// Next id to hand out on insertion.
     pub next_id: u64,
 }
@@ -117,6 +128,9 @@ scalar_fields!(
     rest_rho,
     rest_p,
     rest_gamma,
+    flux,
+    bphi,
+    emag,
 );
 
 /// Field by field, so that `clone_from` reuses the arrays it overwrites (the step
@@ -161,6 +175,11 @@ pub struct ParticleInit {
     pub rest_rho: f64,
     pub rest_p: f64,
     pub rest_gamma: f64,
+    /// Magnetic flux (T m²), field (T) and specific magnetic energy (J/kg). A new
+    /// simulation sets the flux from the field and its cell.
+    pub flux: f64,
+    pub bphi: f64,
+    pub emag: f64,
 }
 
 impl Particles {
@@ -203,6 +222,9 @@ impl Particles {
         self.rest_rho.push(q.rest_rho);
         self.rest_p.push(q.rest_p);
         self.rest_gamma.push(q.rest_gamma);
+        self.flux.push(q.flux);
+        self.bphi.push(q.bphi);
+        self.emag.push(q.emag);
     }
 
     pub fn get(&self, i: usize) -> ParticleInit {
@@ -226,6 +248,9 @@ impl Particles {
             rest_rho: self.rest_rho[i],
             rest_p: self.rest_p[i],
             rest_gamma: self.rest_gamma[i],
+            flux: self.flux[i],
+            bphi: self.bphi[i],
+            emag: self.emag[i],
         }
     }
 
@@ -250,6 +275,9 @@ impl Particles {
         self.rest_rho[i] = q.rest_rho;
         self.rest_p[i] = q.rest_p;
         self.rest_gamma[i] = q.rest_gamma;
+        self.flux[i] = q.flux;
+        self.bphi[i] = q.bphi;
+        self.emag[i] = q.emag;
     }
 
     /// Removes the particles whose `remove` flag is set, keeping the order of the rest
@@ -273,10 +301,13 @@ impl Particles {
         }
     }
 
-    /// Fills the undisturbed state of a checkpoint written before it existed (none).
+    /// Fills the undisturbed state and the magnetic fields of a checkpoint written
+    /// before they existed (none).
     pub fn fill_rest_state(&mut self) {
         let n = self.len();
-        for f in [&mut self.rest_rho, &mut self.rest_p, &mut self.rest_gamma] {
+        for f in
+            [&mut self.rest_rho, &mut self.rest_p, &mut self.rest_gamma, &mut self.flux, &mut self.bphi, &mut self.emag]
+        {
             f.resize(n, 0.0);
         }
     }

@@ -25,6 +25,7 @@ use crate::damage;
 use crate::geometry::Geometry;
 use crate::gravity::{self, Gravity};
 use crate::material::Material;
+use crate::mhd::{self, Mhd};
 use crate::neighbours::{self, CellGrid, NeighbourList, SelectionRule, MAX_NEIGHBOURS};
 use crate::particles::Particles;
 use crate::physics::continuum::{self, Rates, Settings};
@@ -240,6 +241,10 @@ pub struct Checkpoint {
     pub floor_energy: f64,
     #[serde(default)]
     pub gravity: Option<Gravity>,
+    #[serde(default)]
+    pub mhd: Option<Mhd>,
+    #[serde(default)]
+    pub driven_energy: f64,
 }
 
 /// Scratch space reused from step to step (no allocation per particle per step).
@@ -292,6 +297,11 @@ pub struct Simulation {
     pub floor_energy: f64,
     /// Gravity (spec §4), if any.
     pub gravity: Option<Gravity>,
+    /// Magnetohydrodynamics (spec §5), if any.
+    pub mhd: Option<Mhd>,
+    /// Energy the magnetic drive has delivered through the free surfaces (J, J/m
+    /// planar, since the start): the Poynting flux into the plasma.
+    pub driven_energy: f64,
     /// Stencils that needed widening or the pseudo-inverse in the last step.
     pub degenerate_stencils: usize,
     /// Wall time per phase (not part of the state: a restart starts it from zero).
@@ -322,6 +332,8 @@ impl Simulation {
             cloud_counts: CloudCounts::default(),
             floor_energy: 0.0,
             gravity: None,
+            mhd: None,
+            driven_energy: 0.0,
             degenerate_stencils: 0,
             times: PhaseTimes::default(),
             work: Workspace::default(),
@@ -337,6 +349,9 @@ impl Simulation {
                 p.mass[i] = wanted[i] * w.cells.volume[i];
                 p.h[i] = w.cells.area[i].sqrt();
                 p.h0[i] = p.h[i];
+                // The field asked for, as the flux through the cell it will be read from.
+                p.flux[i] = p.bphi[i] * w.cells.area[i];
+                p.emag[i] = mhd::pressure(p.bphi[i]) / p.rho[i];
             }
         }
         sim.update_eos();
@@ -357,6 +372,8 @@ impl Simulation {
             cloud_counts: self.cloud_counts,
             floor_energy: self.floor_energy,
             gravity: self.gravity,
+            mhd: self.mhd.clone(),
+            driven_energy: self.driven_energy,
         }
     }
 
@@ -375,25 +392,27 @@ impl Simulation {
             cloud_counts: c.cloud_counts,
             floor_energy: c.floor_energy,
             gravity: c.gravity,
+            mhd: c.mhd,
+            driven_energy: c.driven_energy,
             degenerate_stencils: 0,
             times: PhaseTimes::default(),
             work: Workspace::default(),
         }
     }
 
-    /// Pressure and sound speed of every particle from its density and energy.
     /// Pressure, temperature and shear modulus of every particle from its density,
     /// energy and plastic strain; the sound speed is the longitudinal one,
-    /// `c² = c_b² + 4μ/(3ρ)`, in a solid.
+    /// `c² = c_b² + 4μ/(3ρ)`, in a solid, and the fast magnetosonic one,
+    /// `c² = c_b² + B²/(μ0 ρ)`, in a magnetised gas.
     pub fn update_eos(&mut self) {
         let p = &mut self.particles;
         let mats = &self.materials;
         let rest = (&p.rest_rho, &p.rest_p, &p.rest_gamma);
         (&mut p.p, &mut p.c, &mut p.shear, &mut p.temperature, &p.rho, &p.e, &p.eps_p, &p.crack, &p.material)
             .into_par_iter()
-            .zip(&p.burn)
+            .zip((&p.burn, &p.bphi))
             .zip(rest)
-            .for_each(|(((p, c, shear, temperature, &rho, &e, &eps_p, &crack, &m), &burn), (&r0, &p0, &g0))| {
+            .for_each(|(((p, c, shear, temperature, &rho, &e, &eps_p, &crack, &m), (&burn, &b)), (&r0, &p0, &g0))| {
                 let mat = &mats[m as usize];
                 let eos = mat.eos.with_rest_state(r0, p0, g0);
                 // The EOS and the strength read the solid between the cracks.
@@ -415,7 +434,7 @@ impl Simulation {
                         plastic_strain: eps_p,
                     })
                 };
-                *c = (cb * cb + 4.0 * *shear / (3.0 * rho)).sqrt();
+                *c = (cb * cb + 4.0 * *shear / (3.0 * rho) + mhd::alfven_speed_squared(b, rho)).sqrt();
             });
     }
 
@@ -451,13 +470,16 @@ impl Simulation {
         self.from_cells(true);
     }
 
-    /// A gas's density `m/V` from the cells, and the spacings `√A` if `spacing`.
+    /// A gas's density `m/V` from the cells, and the spacings `√A` if `spacing`. In
+    /// MHD, a gas's field `Φ/a` and specific magnetic energy `B² V/(2μ0 m)` from its new
+    /// cell ([`crate::mhd`]).
     fn from_cells(&mut self, spacing: bool) {
         let start = Instant::now();
         let w = &self.work;
         let p = &mut self.particles;
         let cells = &w.cells;
         let gas = &w.gas;
+        let magnetic = self.mhd.is_some();
         (&mut p.rho, &mut p.h, &p.mass).into_par_iter().enumerate().for_each(|(i, (rho, h, &m))| {
             if gas[i] {
                 *rho = m / cells.volume[i];
@@ -466,6 +488,16 @@ impl Simulation {
                 *h = cells.area[i].sqrt();
             }
         });
+        if magnetic {
+            (&mut p.bphi, &mut p.emag, &p.flux, &p.mass).into_par_iter().enumerate().for_each(
+                |(i, (b, emag, &flux, &m))| {
+                    if gas[i] && flux != 0.0 {
+                        *b = flux / cells.area[i];
+                        *emag = mhd::pressure(*b) * cells.volume[i] / m;
+                    }
+                },
+            );
+        }
         lap(&mut self.times.cells, start);
     }
 
@@ -555,6 +587,8 @@ impl Simulation {
             mass: &p.mass,
             shear: &p.shear,
             sqq: &p.sqq,
+            bphi: &p.bphi,
+            surface: self.mhd.as_ref().map(|m| m.surface(t)).unwrap_or_default(),
         };
         let out = if second { &mut w.rates1 } else { &mut w.rates0 };
         continuum::rates(&w.cells, &w.points, &set, out);
@@ -577,10 +611,12 @@ impl Simulation {
         self.gravity.map_or(0.0, |g| gravity::potential_energy(&g, &p.x, &p.y, &p.mass, &p.h))
     }
 
-    /// Mass, momentum and energy of the particles, gravitational energy included.
+    /// Mass, momentum and energy of the particles, gravitational energy and the
+    /// magnetic drive's delivered energy included.
     pub fn totals(&self) -> crate::diagnostics::Totals {
         crate::diagnostics::Totals {
             gravitational: self.gravitational_energy(),
+            driven: self.driven_energy,
             ..crate::diagnostics::Totals::of(&self.particles)
         }
     }
@@ -623,6 +659,26 @@ impl Simulation {
             self.last_dt.map(|c| c.dt),
             until,
         );
+        let mut choice = choice;
+        if let Some(m) = &self.mhd {
+            let (p, w, mats) = (&self.particles, &self.work, &self.materials);
+            let q = Viscosity { linear: self.numerics.viscosity_linear, quadratic: self.numerics.viscosity_quadratic };
+            let speed = |i: usize, t: f64| {
+                let side = crate::physics::pair_flux::Side {
+                    p: p.p[i] + mhd::pressure(p.bphi[i]),
+                    u: 0.0,
+                    rho: p.rho[i],
+                    c: p.c[i],
+                    s: mats[p.material[i] as usize].eos.shock_slope(),
+                };
+                crate::physics::pair_flux::piston(side, m.surface(t).at(w.rates0.exposed[i]), q).1
+            };
+            if let Some((dt, i)) =
+                timestep::drive_limit(ctl.cfl, choice.dt, self.time, &p.h, &p.c, &w.rates0.exposed, speed)
+            {
+                choice = timestep::land(Choice { dt, limit: Limit::Drive, particle: Some(i) }, until);
+            }
+        }
         self.check_step(choice)?;
         let dt = choice.dt;
         // Predictor.
@@ -650,6 +706,11 @@ impl Simulation {
         relax_stress(&mut self.particles, &self.work.saved, &self.materials, dt);
         grow_cracks(&mut self.particles, &self.work.saved, &self.materials, dt);
         self.work.spare = std::mem::replace(&mut self.work.saved, predicted);
+        if self.mhd.is_some() {
+            // In index order: the same sum at any thread count.
+            let (r0, r1) = (&self.work.rates0.driven, &self.work.rates1.driven);
+            self.driven_energy += dt * r0.iter().zip(r1).map(|(a, b)| 0.5 * (a + b)).sum::<f64>();
+        }
         regularise(&mut self.particles, &self.work.cells, &self.work.gas);
 
         // The sides, then fresh images, neighbours and cells at the final positions.
@@ -860,7 +921,9 @@ fn advance(out: &mut Particles, start: &Particles, end: &Particles, stages: &[&R
             let new_kinetic = kinetic(*vx, *vy);
             let from_total = start.e[i] + kinetic(start.vx[i], start.vy[i]) + dt * rate(|r| &r.de_total) - new_kinetic;
             let from_internal = start.e[i] + dt * rate(|r| &r.de);
-            *e = dual_energy(from_total, from_internal, new_kinetic);
+            // A magnetised particle's internal energy follows its own equation: its
+            // magnetic energy is its cell's, not what the face work left ([`crate::mhd`]).
+            *e = if start.flux[i] != 0.0 { from_internal } else { dual_energy(from_total, from_internal, new_kinetic) };
             if !gas[i] {
                 let m = start.mass[i];
                 *rho = m / (m / start.rho[i] + dt * rate(|r| &r.dvolume));

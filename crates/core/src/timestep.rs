@@ -15,6 +15,10 @@
 //!   converging on the axis (a shaped charge's liner, a pinch) reaches it, and a limit
 //!   on the distance alone would halve the step without end; such a particle may step
 //!   across by at most h_i/20 and is mirrored back (`Domain::enforce`);
+//! - drive: `Δt ≤ C h_i / (c_i + Δ_i)` at the particles a magnetic drive presses on,
+//!   `Δ_i` the speed of its piston ([`crate::physics::pair_flux::piston`]) at the end of
+//!   the step, `t + Δt` (the largest such Δt, by bisection): a current rising from
+//!   zero would otherwise find a step chosen where it had not started;
 //! - growth: `Δt ≤ g Δt_prev`, so that the step rises smoothly after a collapse;
 //! - the next stop (an output time or the end time), which the step lands on exactly.
 //! Strength, magnetic and diffusion limits join this list with their physics.
@@ -32,6 +36,7 @@ pub enum Limit {
     Energy,
     Side,
     Growth,
+    Drive,
     Output,
 }
 
@@ -43,6 +48,7 @@ impl Limit {
             Limit::Energy => "energy",
             Limit::Side => "side",
             Limit::Growth => "growth",
+            Limit::Drive => "drive",
             Limit::Output => "output",
         }
     }
@@ -54,6 +60,45 @@ pub struct Choice {
     pub limit: Limit,
     /// The particle that set a Courant, volume, energy or side limit.
     pub particle: Option<usize>,
+}
+
+/// The drive limit (module comment): the largest `Δt ≤ dt` for which every particle
+/// exposed to the drive (`exposed[i]` its face's radius, +∞ for none) has
+/// `Δt ≤ cfl h_i/(c_i + Δ_i(t + Δt))`, with `piston_speed(i, t)` its piston's speed
+/// at time t. `None` where no particle is exposed or `dt` already satisfies it.
+pub fn drive_limit(
+    cfl: f64,
+    dt: f64,
+    t: f64,
+    h: &[f64],
+    c: &[f64],
+    exposed: &[f64],
+    piston_speed: impl Fn(usize, f64) -> f64 + Sync,
+) -> Option<(f64, usize)> {
+    let tightest = |step: f64| {
+        (0..h.len())
+            .into_par_iter()
+            .filter(|&i| exposed[i].is_finite())
+            .map(|i| (cfl * h[i] / (c[i] + piston_speed(i, t + step)), i))
+            .reduce(|| (f64::INFINITY, usize::MAX), |a, b| if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) { b } else { a })
+    };
+    let (limit, i) = tightest(dt);
+    if i == usize::MAX || limit >= dt {
+        return None;
+    }
+    // The limit falls as the step grows (a rising drive): bisect for the largest step
+    // within it.
+    let (mut lo, mut hi) = (0.0, dt);
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if tightest(mid).0 >= mid {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let (_, who) = tightest(lo);
+    Some((lo, who))
 }
 
 pub struct Controls {
@@ -124,10 +169,16 @@ pub fn choose(
             choice = Choice { dt: ctl.growth * prev, limit: Limit::Growth, particle: None };
         }
     }
+    land(choice, until)
+}
+
+/// The step landing exactly on the next stop `until` (s) away if it reaches it, or
+/// taking half of it if the stop is within one and a half steps: two even steps rather
+/// than a full one and a sliver.
+pub fn land(mut choice: Choice, until: f64) -> Choice {
     if until <= choice.dt {
         choice = Choice { dt: until, limit: Limit::Output, particle: None };
     } else if until < 1.5 * choice.dt {
-        // Two even steps rather than a full one and a sliver.
         choice.dt = 0.5 * until;
     }
     choice

@@ -7,6 +7,7 @@
 //! * [`sedov`]: Sedov–Taylor point blast, planar / cylindrical / spherical (Kamm & Timmes 2007);
 //! * [`noh`]: Noh's implosion problem, planar / cylindrical / spherical (Noh 1987);
 //! * [`penetration`]: Tate–Alekseevskii eroding-rod penetration and the hydrodynamic jet depth;
+//! * [`snowplow`]: the snowplow model of a Z-pinch implosion (Rosenbluth 1954);
 //! * [`vacuum`]: expansion of a gas at rest into vacuum (the centred rarefaction);
 //! * [`error`]: L1 error norms of particle data against an exact profile.
 //!
@@ -17,4 +18,5 @@ pub mod noh;
 pub mod penetration;
 pub mod riemann;
 pub mod sedov;
+pub mod snowplow;
 pub mod vacuum;

@@ -172,6 +172,7 @@ pub(crate) fn build(s: &Scenario) -> Result<Simulation, ScenarioError> {
     let domain = s.domain.clone().unwrap_or_else(Domain::unbounded);
     let mut sim = Simulation::new(s.run.geometry, domain, s.materials.clone(), s.numerics.clone(), particles);
     sim.gravity = s.gravity;
+    sim.mhd = s.mhd.clone();
     for (k, d) in s.deposits.iter().enumerate() {
         deposit(&mut sim.particles, d).map_err(|m| {
             SourceMap::new(&s.file_name, &s.source).error(&FieldPath::root().key("deposit").index(k).key("radius"), m)
@@ -208,10 +209,16 @@ fn fill(s: &Scenario, body: &Body) -> Result<Vec<ParticleInit>, String> {
             if let Some((earth, centre)) = &planet {
                 return planet_particle(body, earth, p[0].hypot(p[1] - centre), p, s.run.geometry, area);
             }
-            let rho = match &column {
-                Some(c) => c.density(p[1])?,
-                None => body.state.density,
+            let (mut rho, mut e, mut bphi) = match &column {
+                Some(c) => (c.density(p[1])?, body.state.energy, body.state.field),
+                None => (body.state.density, body.state.energy, body.state.field),
             };
+            if let Some(pinch) = body.state.pinch {
+                let (f, pressure, b) = pinch.state(p[0]);
+                rho *= f;
+                e = s.materials[usize::from(body.material)].eos.energy_from_pressure(rho, pressure);
+                bphi = b;
+            }
             Ok(ParticleInit {
                 material: body.material,
                 mass: s.run.geometry.particle_mass(rho, area, p[0]),
@@ -220,8 +227,9 @@ fn fill(s: &Scenario, body: &Body) -> Result<Vec<ParticleInit>, String> {
                 vx,
                 vy,
                 rho,
-                e: body.state.energy,
+                e,
                 h: area.sqrt(),
+                bphi,
                 ..Default::default()
             })
         })

@@ -36,7 +36,7 @@ use std::path::Path;
 pub const MAX_PARTICLES: usize = 20_000_000;
 
 /// Output fields that may be listed in `output.fields`, in their default order.
-pub const FIELDS: [&str; 23] = [
+pub const FIELDS: [&str; 24] = [
     "rho",
     "p",
     "e",
@@ -60,6 +60,7 @@ pub const FIELDS: [&str; 23] = [
     "light_time",
     "overpressure",
     "radial_velocity",
+    "bphi",
 ];
 
 /// Colour maps that pictures may use.
@@ -86,6 +87,8 @@ pub struct Scenario {
     pub output: Output,
     /// `[gravity]`, if any (spec §4).
     pub gravity: Option<hefp_core::gravity::Gravity>,
+    /// `[mhd]`, if any (spec §5).
+    pub mhd: Option<hefp_core::mhd::Mhd>,
 }
 
 /// `[run]`.
@@ -180,6 +183,11 @@ pub struct State {
     /// A planet's undisturbed state laid by radius from the self-gravity's centre;
     /// `density` is then its surface density and `energy` 0.
     pub planet: Option<Planet>,
+    /// Magnetic field B_φ (B_z planar) in T, uniform (MHD runs).
+    pub field: f64,
+    /// A Z-pinch equilibrium about the axis: `density` is then the density on the
+    /// axis, and the pressure and field follow the profile ([`hefp_core::mhd::Pinch`]).
+    pub pinch: Option<hefp_core::mhd::Pinch>,
 }
 
 /// A planet model for a body's state.

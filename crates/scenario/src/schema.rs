@@ -60,6 +60,7 @@ pub struct File {
     #[serde(default)]
     pub output: Output,
     pub gravity: Option<hefp_core::gravity::Gravity>,
+    pub mhd: Option<hefp_core::mhd::Mhd>,
 }
 
 #[derive(Deserialize)]
@@ -188,6 +189,8 @@ pub struct State {
     pub velocity: Option<Velocity>,
     pub hydrostatic: Option<bool>,
     pub planet: Option<crate::Planet>,
+    pub field: Option<f64>,
+    pub pinch: Option<hefp_core::mhd::Pinch>,
 }
 
 #[derive(Deserialize)]
@@ -311,6 +314,31 @@ pub fn describe(keys: &[&str]) -> Option<&'static str> {
             "a [gravity] table: type = \"uniform\" with g (m/s^2), or type = \"self\" with centre (m) and order"
         }
         (Some("gravity"), "type") => "\"uniform\" or \"self\"",
+        (None, "mhd") => {
+            "an [mhd] table: magnetohydrodynamics, driven by current = a waveform (A, axisymmetric) or field = a waveform (T)"
+        }
+        (Some("mhd"), "current") => {
+            "the current through the pinch in A: { type = \"pulse\", peak, rise, fall }, { type = \"constant\", value } or { type = \"table\", points = [[t, I], ...] }"
+        }
+        (Some("mhd"), "field") => {
+            "the magnetic field on the free surfaces in T: { type = \"constant\", value }, { type = \"pulse\", peak, rise, fall } or { type = \"table\", points = [[t, B], ...] }"
+        }
+        (Some("mhd"), "ambient_pressure") => {
+            "a pressure in Pa on every free surface besides the drive's field (a tenuous halo), a number >= 0"
+        }
+        (Some("current" | "field"), "type") => "\"pulse\", \"constant\" or \"table\"",
+        (Some("current" | "field"), "peak") => "the peak value (A or T), a number",
+        (Some("current" | "field"), "rise") => "the rise time to the peak in s, a number > 0",
+        (Some("current" | "field"), "fall") => "the fall time from the peak to zero in s, a number > 0",
+        (Some("current" | "field"), "value") => "the constant value (A or T), a number",
+        (Some("current" | "field"), "points") => "the [t (s), value] pairs, times ascending",
+        (Some("state"), "field") => "the magnetic field B_phi (B_z in planar runs) in T, a number",
+        (Some("state"), "pinch") => {
+            "a Z-pinch equilibrium: { type = \"bennett\" or \"uniform_current\", current = I (A), radius = a (m) }"
+        }
+        (Some("pinch"), "type") => "\"bennett\" or \"uniform_current\"",
+        (Some("pinch"), "current") => "the pinch's current in A, a number other than 0",
+        (Some("pinch"), "radius") => "the profile's radius a in m, a number > 0",
         (Some("gravity"), "g") => "the acceleration of gravity in m/s^2 (along -y), a number >= 0",
         (Some("gravity"), "centre") => "the z of the expansion's centre on the axis in m",
         (Some("gravity"), "order") => "the highest Legendre order, an integer from 0 (monopole) to 32",

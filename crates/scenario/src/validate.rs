@@ -62,6 +62,16 @@ pub(crate) fn parse(text: &str, file_name: &str) -> Result<Scenario> {
     let detonators = check.detonators(file.detonator, &materials, &bodies)?;
     let output = check.output(file.output, run.end_time)?;
     let gravity = file.gravity.map(|g| check.gravity(g, run.geometry, domain.as_ref())).transpose()?;
+    let mhd = file.mhd.map(|m| check.mhd(m, run.geometry)).transpose()?;
+    if mhd.is_none() {
+        if let Some(b) = bodies.iter().position(|b| b.state.field != 0.0 || b.state.pinch.is_some()) {
+            let key = if bodies[b].state.pinch.is_some() { "pinch" } else { "field" };
+            return Err(check.error(
+                &root().key("body").index(b).key("state").key(key),
+                "a magnetic field needs magnetohydrodynamics on: add an [mhd] table (with its drive, if any)",
+            ));
+        }
+    }
     if let Some(b) = bodies.iter().position(|b| b.state.planet.is_some()) {
         if !matches!(gravity, Some(Gravity::SelfGravity { .. })) {
             return Err(check.error(
@@ -90,6 +100,7 @@ pub(crate) fn parse(text: &str, file_name: &str) -> Result<Scenario> {
         detonators,
         output,
         gravity,
+        mhd,
     })
 }
 
@@ -287,6 +298,31 @@ impl Check<'_> {
             ));
         }
         Ok(gravity)
+    }
+
+    fn mhd(&self, mhd: hefp_core::mhd::Mhd, geometry: Geometry) -> Result<hefp_core::mhd::Mhd> {
+        let path = root().key("mhd");
+        let table = toml::Value::try_from(&mhd).ok().and_then(|v| v.as_table().cloned()).unwrap_or_default();
+        self.all_finite(&path, &table)?;
+        let keys: Vec<String> = table.keys().cloned().collect();
+        let at = match (&mhd.current, &mhd.field) {
+            (Some(_), _) => path.key("current"),
+            (None, Some(_)) => path.key("field"),
+            (None, None) => path.clone(),
+        };
+        mhd.validate(geometry.is_axisymmetric()).map_err(|m| {
+            let inner: Vec<String> = table
+                .get(at.keys().last().copied().unwrap_or_default())
+                .and_then(|v| v.as_table())
+                .map(|t| t.keys().cloned().collect())
+                .unwrap_or_default();
+            if m.contains("not both") || m.contains("geometry") || m.starts_with("ambient_pressure") {
+                self.core_error(&path, &m, &keys)
+            } else {
+                self.core_error(&at, &m, &inner)
+            }
+        })?;
+        Ok(mhd)
     }
 
     fn all_finite(&self, path: &FieldPath, table: &toml::Table) -> Result<()> {
@@ -807,6 +843,22 @@ impl Check<'_> {
             ));
         };
         let density = self.positive(&path.key("density"), density, "density in kg/m^3")?;
+        let field = match raw.field {
+            Some(b) => self.finite(&path.key("field"), b, "magnetic field in T")?,
+            None => 0.0,
+        };
+        if field != 0.0 && !material.is_gas() {
+            return Err(self.error(
+                &path.key("field"),
+                format!(
+                    "material `{}` has strength: a magnetic field is carried by a gas (a plasma) only",
+                    material.name
+                ),
+            ));
+        }
+        if let Some(pinch) = raw.pinch {
+            return self.pinch_state(path, &raw, pinch, density, material, geometry);
+        }
         let energy = match (raw.pressure, raw.energy) {
             // An explosive starts unreacted, holding its detonation energy.
             (p, e) if material.detonation.is_some() => {
@@ -880,7 +932,61 @@ impl Check<'_> {
                 Velocity::Linear { gradient: rows, center }
             }
         };
-        Ok(State { density, energy, velocity, hydrostatic: raw.hydrostatic.unwrap_or(false), planet: None })
+        Ok(State {
+            density,
+            energy,
+            velocity,
+            hydrostatic: raw.hydrostatic.unwrap_or(false),
+            planet: None,
+            field,
+            pinch: None,
+        })
+    }
+
+    /// A pinch equilibrium's state: the profile gives the pressure and the field, the
+    /// file the density on the axis; at rest, in RZ, in a gas.
+    fn pinch_state(
+        &self,
+        path: &FieldPath,
+        raw: &schema::State,
+        pinch: hefp_core::mhd::Pinch,
+        density: f64,
+        material: &Material,
+        geometry: Geometry,
+    ) -> Result<State> {
+        let at = path.key("pinch");
+        let given = [
+            (raw.pressure.is_some(), "pressure"),
+            (raw.energy.is_some(), "energy"),
+            (raw.field.is_some(), "field"),
+            (raw.hydrostatic.is_some(), "hydrostatic"),
+            (raw.velocity.is_some(), "velocity"),
+        ];
+        if let Some(key) = given.into_iter().find(|q| q.0).map(|q| q.1) {
+            return Err(self.error(
+                &path.key(key),
+                format!("a pinch equilibrium gives the pressure and field itself, at rest: the state takes density (on the axis, kg/m^3) and pinch, not {key}"),
+            ));
+        }
+        if !geometry.is_axisymmetric() {
+            return Err(self.error(&at, "a pinch equilibrium is about the axis: it needs geometry = \"axisymmetric\""));
+        }
+        if !material.is_gas() {
+            return Err(
+                self.error(&at, format!("material `{}` has strength: a pinch is a gas (a plasma)", material.name))
+            );
+        }
+        let keys = ["current".to_string(), "radius".to_string()];
+        pinch.validate().map_err(|m| self.core_error(&at, &m, &keys))?;
+        Ok(State {
+            density,
+            energy: 0.0,
+            velocity: Velocity::Uniform([0.0, 0.0]),
+            hydrostatic: false,
+            planet: None,
+            field: 0.0,
+            pinch: Some(pinch),
+        })
     }
 
     /// A planet's state: its model gives the density and pressure, so the file gives
@@ -913,6 +1019,8 @@ impl Check<'_> {
             velocity: Velocity::Uniform([0.0, 0.0]),
             hydrostatic: false,
             planet: Some(planet),
+            field: 0.0,
+            pinch: None,
         })
     }
 

@@ -33,13 +33,19 @@
 //! total exactly conserved in time as well (see `simulation::advance`). The stress
 //! deviator's rate ([`super::stress`]) comes from the least-squares velocity gradient.
 //!
+//! MHD ([`crate::mhd`]): `p` is the total pressure `p_gas + B²/(2μ0)` on the faces
+//! (and `c` the fast magnetosonic speed), the hoop term's `p` is `p_gas − B²/(2μ0)`
+//! (the field's hoop tension), and a magnetised particle's internal energy is worked
+//! by the faces' pressure less its own field's. A magnetic drive presses on the vacuum
+//! faces with `B²/(2μ0)` of the surface field.
+//!
 //! Properties: a face flux leaves one particle and enters its neighbour, so momentum
 //! (axial in RZ) and total energy are conserved to round-off; a closed cell feels no
 //! force from a uniform stress and a uniform velocity does no work, so uniform states
 //! stay uniform; density follows the particles' positions exactly, so shocks move at the
 //! Rankine–Hugoniot speed.
 
-use super::pair_flux::{interface, limited, Side, Viscosity};
+use super::pair_flux::{interface, limited, piston, Side, Viscosity};
 use super::points::Points;
 use super::stress;
 use crate::cells::{Cells, Face, VACUUM};
@@ -61,6 +67,10 @@ fn add_outer(g: &mut [f64; 4], l: f64, (du, dv): (f64, f64), (nx, ny): (f64, f64
 /// particle's ρc² (for an ideal gas about 0.4 of its pressure).
 const RECONSTRUCTION: f64 = 0.3;
 
+/// A vacuum face shorter than this many spacings is a round-off sliver, not a free
+/// surface, for a magnetic drive ([`crate::mhd`]).
+const SURFACE_FACE: f64 = 1e-6;
+
 /// Time derivatives of every real particle.
 #[derive(Clone, Debug, Default)]
 pub struct Rates {
@@ -79,6 +89,12 @@ pub struct Rates {
     pub approach: Vec<f64>,
     /// Rate of the stress deviator `[S_xx, S_yy, S_xy, S_θθ]` (Pa/s).
     pub ds: Vec<[f64; 4]>,
+    /// Power delivered by the magnetic drive on the particle's vacuum faces (W; W/m
+    /// planar), [`crate::mhd`].
+    pub driven: Vec<f64>,
+    /// The radius (x) of the particle's vacuum face nearest the axis, +∞ where it has
+    /// none: where a magnetic drive presses on it (the time step's drive limit).
+    pub exposed: Vec<f64>,
 }
 
 impl Rates {
@@ -91,10 +107,12 @@ impl Rates {
             &mut self.div,
             &mut self.dvolume,
             &mut self.approach,
+            &mut self.driven,
         ] {
             v.resize(n, 0.0);
         }
         self.ds.resize(n, [0.0; 4]);
+        self.exposed.resize(n, f64::INFINITY);
     }
 }
 
@@ -249,6 +267,10 @@ pub struct Settings<'a> {
     /// Shear modulus (Pa) and hoop stress deviator S_θθ (Pa) of the real particles.
     pub shear: &'a [f64],
     pub sqq: &'a [f64],
+    /// Magnetic field of the real particles (T; all zero without MHD) and the drive's
+    /// pressure on free surfaces ([`crate::mhd`]).
+    pub bphi: &'a [f64],
+    pub surface: crate::mhd::SurfacePressure,
 }
 
 /// The time derivatives of every real particle from the current points, cells and
@@ -266,13 +288,21 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
         &mut out.dvolume,
         &mut out.approach,
         &mut out.ds,
+        &mut out.driven,
+        &mut out.exposed,
     )
         .into_par_iter()
         .enumerate()
-        .for_each(|(i, (ax, ay, de, de_total, div, dvolume, approach, ds))| {
+        .for_each(|(i, (ax, ay, de, de_total, div, dvolume, approach, ds, driven, exposed))| {
+            *exposed = f64::INFINITY;
             let (xi, yi, vxi, vyi, pi) = (pts.x[i], pts.y[i], pts.vx[i], pts.vy[i], pts.p[i]);
             let si = [pts.sxx[i], pts.syy[i], pts.sxy[i]];
             let (mut fx, mut fy, mut work, mut flux, mut dvol, mut wmax) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0f64);
+            // Power of the magnetic drive on the vacuum faces (W; W/m planar).
+            let mut drive = 0.0;
+            // The particle's magnetic pressure: the internal energy is worked by the
+            // faces' pressure less it (see the module's comment).
+            let pb = crate::mhd::pressure(set.bphi[i]);
             // Volume rate of the vacuum faces' release (a solid's volume follows it).
             let mut released = 0.0;
             // The velocity gradient of the stress rate, Green–Gauss over the cell's faces
@@ -308,11 +338,54 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                     let snt = (si[1] - si[0]) * nx * ny + si[2] * (nx * nx - ny * ny);
                     let zn = pts.rho[i] * pts.c[i];
                     let zs = pts.rho[i] * pts.cs[i];
-                    let dun = if zn > 0.0 { -snn / zn } else { 0.0 };
+                    let mut dun = if zn > 0.0 { -snn / zn } else { 0.0 };
                     let dut = if zs > 0.0 { -snt / zs } else { 0.0 };
+                    // A magnetic drive presses on the free surface ([`crate::mhd`]):
+                    // the face moves with the release to that pressure, or, where it
+                    // pushes harder than the particle, with the strong-shock piston.
+                    // Not on the slivers that round-off leaves where a face was cut on
+                    // one side only (10⁻¹⁶ to 10⁻¹⁴ spacings long, inside a body too, where the current's
+                    // 1/r² would be read at their radius).
+                    let surface = f.len > SURFACE_FACE * cells.area[i].sqrt();
+                    let p_ext = if surface { set.surface.at(f.mx) } else { 0.0 };
+                    if surface {
+                        *exposed = exposed.min(f.mx);
+                    }
+                    if p_ext > 0.0 {
+                        let side = Side { p: -snn, u: 0.0, rho: pts.rho[i], c: pts.c[i], s: pts.shock_slope[i] };
+                        let (push, w) = piston(side, p_ext, set.viscosity);
+                        dun = if w > 0.0 {
+                            push
+                        } else if zn > 0.0 {
+                            -(snn + p_ext) / zn
+                        } else {
+                            0.0
+                        };
+                        wmax = wmax.max(w);
+                    }
                     let (dux, duy) = (lx + dun * nx + dut * tx, ly + dun * ny + dut * ty);
                     add_outer(&mut gg, f.len, (dux, duy), (nx, ny));
                     released += f.area * (dux * nx + duy * ny);
+                    if p_ext > 0.0 {
+                        let (fnx, fny) = (-p_ext * f.area * nx, -p_ext * f.area * ny);
+                        fx += fnx;
+                        fy += fny;
+                        // The drive pushes the particle as a whole: it works on its
+                        // motion. A face speed of its own would heat or cool the thin
+                        // surface layer without changing its volume: with the piston's,
+                        // a shell's surface layer went to 2 MK at a tenth of the shell's
+                        // density; with the velocity field extrapolated to the face, a
+                        // corner at an electrode lost all its energy in 10² steps. Only
+                        // a magnetised particle, whose internal energy follows its own
+                        // equation, takes the gas's share of the drive's work on its own
+                        // half-cell's compression (the drive less its field: a halo's
+                        // pressure on a truncated Bennett pinch).
+                        let own = if pb > 0.0 { (1.0 - pb / p_ext) * (fnx * lx + fny * ly) } else { 0.0 };
+                        work += own;
+                        let power = fnx * vxi + fny * vyi + own;
+                        flux += power;
+                        drive += power;
+                    }
                     continue;
                 }
                 let j = f.neighbour as usize;
@@ -415,7 +488,14 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                 let (dp, du, w) = interface(left, right, own, ui, set.viscosity);
                 let pstar = (own + dp).max(set.min_pressure[i]);
                 // Shear: the acoustic state of the tangential wave (zero in a fluid).
-                let (zl, zr) = (pts.rho[i] * pts.cs[i], pts.rho[j] * pts.cs[j]);
+                // A magnetised gas's rows may slide past each other freely (no shear
+                // wave), but they must not do so unchecked: a row displaced along a
+                // field's gradient keeps its cell's area, so its field, and the hoop
+                // force then pushes it on (rows of a Bennett pinch alternated ±250 m/s
+                // after 10 Alfvén times). A shear impedance ρ α v_A damps that mode at the
+                // particles' scale ([`crate::mhd`]'s `SLIDING`).
+                let shear_speed = |k: usize| pts.cs[k] + crate::mhd::SLIDING * pts.va[k];
+                let (zl, zr) = (pts.rho[i] * shear_speed(i), pts.rho[j] * shear_speed(j));
                 let (vl, vr) = (vxl * tx + vyl * ty, vxr * tx + vyr * ty);
                 let (taul, taur) = (tn(sl), tn(sr));
                 let vti = vxi * tx + vyi * ty;
@@ -429,7 +509,7 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                 };
                 fx += f.area * (-pstar * nx + tau * tx);
                 fy += f.area * (-pstar * ny + tau * ty);
-                work += f.area * (-pstar * du + tau * dvt);
+                work += f.area * (-(pstar - pb) * du + tau * dvt);
                 flux += f.area * (-pstar * (ui + du) + tau * (vti + dvt));
                 dvol += f.area * du;
                 let (du_x, du_y) = (du * nx + dvt * tx, du * ny + dvt * ty);
@@ -439,9 +519,11 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
             let hoop = if set.axisymmetric { vxi / xi } else { 0.0 };
             if set.axisymmetric {
                 let ring = 2.0 * PI * cells.area[i];
-                let hoop_stress = pi - set.sqq[i];
+                // The field's hoop tension: T_θθ = +p_B against the gas's −p (the face
+                // pressure pi holds both).
+                let hoop_stress = pi - set.sqq[i] - 2.0 * pb;
                 fx += ring * hoop_stress;
-                work -= ring * hoop_stress * vxi;
+                work -= ring * (pi - pb - set.sqq[i]) * vxi;
                 dvol += ring * vxi;
             }
             let m = set.mass[i];
@@ -456,6 +538,7 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
             *div = dvol * pts.rho[i] / m;
             *dvolume = dvol + released;
             *approach = wmax;
+            *driven = drive;
             *ds = if set.shear[i] > 0.0 {
                 stress::rate(gg.map(|v| v / cells.area[i]), hoop, [si[0], si[1], si[2], set.sqq[i]], set.shear[i])
             } else {

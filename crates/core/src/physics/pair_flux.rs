@@ -60,6 +60,24 @@ pub fn interface(l: Side, r: Side, p_i: f64, u_i: f64, q: Viscosity) -> (f64, f6
     }
 }
 
+/// A face between a particle (side `l`, its normal velocity `l.u` outward) and a given
+/// outside pressure `p_b` (a magnetic piston, [`crate::mhd`]) pushing harder than the
+/// particle: the face moves in by `Δ` relative to the particle, from the same two-shock
+/// impedance as a pair, `p_b − p_L = ρ (c_L c + c_Q s Δ) Δ`. Returns `(u* − u_L, Δ)`,
+/// `Δ ≥ 0` the approach speed; zero where the particle pushes back at least as hard.
+#[inline]
+pub fn piston(l: Side, p_b: f64, q: Viscosity) -> (f64, f64) {
+    let dp = p_b - l.p;
+    if !(dp > 0.0) {
+        return (0.0, 0.0);
+    }
+    let a = l.rho * q.linear * l.c;
+    let root = a * a + 4.0 * l.rho * q.quadratic * l.s * dp;
+    let denom = a + root.sqrt();
+    let delta = if denom > 0.0 { 2.0 * dp / denom } else { 0.0 };
+    (-delta, delta)
+}
+
 /// Minmod of the gradient-projected difference `a` and the pair difference `b`: the
 /// slope limiter of the midpoint reconstruction (exact for linear fields, no new
 /// extrema inside a pair).
@@ -108,6 +126,24 @@ mod tests {
         let r = Side { p: 1.0, ..l };
         let (dp, du, _) = interface(l, r, l.p, 0.0, Q);
         assert!((dp + 0.5e-3).abs() < 1e-15 && (du - 1e-3 / 4.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_strong_piston_drives_the_ideal_gas_shock() {
+        // Cold gas (γ = 5/3) under a sudden pressure P: the face moves at the piston speed
+        // of the exact strong shock, P = ρ0 (γ+1)/2 u², u = √(2P/((γ+1)ρ0)).
+        let g: f64 = 5.0 / 3.0;
+        let l = Side { p: 0.0, u: 0.0, rho: 0.1, c: 0.0, s: 0.5 * (g + 1.0) };
+        let big_p = 5.7e7;
+        let (du, w) = piston(l, big_p, Q);
+        let exact = (2.0 * big_p / ((g + 1.0) * 0.1)).sqrt();
+        assert!((w - exact).abs() < 1e-9 * exact && du == -w, "{w} vs {exact}");
+        // A weak push is acoustic, Δ = Δp/(ρc), to the quadratic term's s Δ/c ≈ 10⁻⁵;
+        // no push, no motion.
+        let l = Side { p: 1e5, c: 1200.0, ..l };
+        let (_, w) = piston(l, 1e5 + 1.0, Q);
+        assert!((w - 1.0 / (0.1 * 1200.0)).abs() < 3e-5 * w, "{w}");
+        assert_eq!(piston(l, 0.5e5, Q), (0.0, 0.0));
     }
 
     #[test]

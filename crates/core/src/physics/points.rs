@@ -15,6 +15,7 @@ pub struct Points {
     pub y: Vec<f64>,
     pub vx: Vec<f64>,
     pub vy: Vec<f64>,
+    /// Pressure (Pa): the gas's and, in MHD, the field's `B²/(2μ0)`.
     pub p: Vec<f64>,
     pub rho: Vec<f64>,
     pub c: Vec<f64>,
@@ -25,6 +26,8 @@ pub struct Points {
     pub sxy: Vec<f64>,
     /// Shear wave speed √(μ/ρ) (m/s).
     pub cs: Vec<f64>,
+    /// Alfvén speed B/√(μ0 ρ) (m/s; 0 without a field).
+    pub va: Vec<f64>,
     /// Body of each point (an image belongs to its source's).
     pub body: Vec<u32>,
     /// Whether the point is a gas (no reference density).
@@ -68,6 +71,7 @@ impl Points {
             &mut self.syy,
             &mut self.sxy,
             &mut self.cs,
+            &mut self.va,
         ] {
             v.resize(n, 0.0);
         }
@@ -110,7 +114,11 @@ impl Points {
         let n = self.n_real;
         self.vx[..n].copy_from_slice(&parts.vx);
         self.vy[..n].copy_from_slice(&parts.vy);
-        self.p[..n].copy_from_slice(&parts.p);
+        // The faces carry the total pressure, the field's included ([`crate::mhd`]).
+        let total = |i: usize| parts.p[i] + crate::mhd::pressure(parts.bphi[i]);
+        for (i, p) in self.p[..n].iter_mut().enumerate() {
+            *p = total(i);
+        }
         self.rho[..n].copy_from_slice(&parts.rho);
         self.c[..n].copy_from_slice(&parts.c);
         self.sxx[..n].copy_from_slice(&parts.sxx);
@@ -120,15 +128,18 @@ impl Points {
         let gas = |m: u16| materials[m as usize].is_gas();
         self.gas.extend(parts.material.iter().map(|&m| gas(m)));
         self.gas.extend(self.images.iter().map(|im| gas(parts.material[im.source as usize])));
-        (&mut self.shock_slope[..n], &mut self.cs[..n]).into_par_iter().enumerate().for_each(|(i, (slope, cs))| {
-            *slope = materials[parts.material[i] as usize].eos.shock_slope();
-            *cs = if parts.shear[i] > 0.0 { (parts.shear[i] / parts.rho[i]).sqrt() } else { 0.0 };
-        });
+        (&mut self.shock_slope[..n], &mut self.cs[..n], &mut self.va[..n]).into_par_iter().enumerate().for_each(
+            |(i, (slope, cs, va))| {
+                *slope = materials[parts.material[i] as usize].eos.shock_slope();
+                *cs = if parts.shear[i] > 0.0 { (parts.shear[i] / parts.rho[i]).sqrt() } else { 0.0 };
+                *va = crate::mhd::alfven_speed_squared(parts.bphi[i], parts.rho[i]).sqrt();
+            },
+        );
         for (k, im) in self.images.iter().enumerate() {
             let s = im.source as usize;
             self.vx[n + k] = im.s[0] * parts.vx[s];
             self.vy[n + k] = im.s[1] * parts.vy[s];
-            self.p[n + k] = parts.p[s];
+            self.p[n + k] = total(s);
             self.rho[n + k] = parts.rho[s];
             self.c[n + k] = parts.c[s];
             self.shock_slope[n + k] = self.shock_slope[s];
@@ -137,6 +148,7 @@ impl Points {
             self.syy[n + k] = parts.syy[s];
             self.sxy[n + k] = im.s[0] * im.s[1] * parts.sxy[s];
             self.cs[n + k] = self.cs[s];
+            self.va[n + k] = self.va[s];
         }
     }
 

@@ -1,0 +1,42 @@
+//! Z-pinch MHD (spec §5, §7), ideal: the fast magnetosonic wave and the frozen flux, a
+//! Bennett pinch at rest, and a current-driven implosion against the snowplow model.
+//! `hefp verify` runs the same problems finer (docs/verification.md).
+
+use hefp::pinch;
+
+/// A standing fast wave across the field at 32 particles per wavelength: its phase
+/// speed within 1 % of √(c² + v_A²) (measured −0.31 %; −1.29 % at 16, −0.075 % at
+/// 64: second order), and planar frozen flux, B/ρ = Φ/m, to round-off.
+#[test]
+fn the_fast_magnetosonic_wave_runs_at_its_speed_and_the_flux_stays_frozen() {
+    let r = pinch::fast_wave(32).unwrap_or_else(|e| panic!("{e}"));
+    assert!((r.speed / r.exact - 1.0).abs() < 0.01, "speed {} against {}", r.speed, r.exact);
+    assert!(r.frozen_flux < 1e-12, "B/ρ changed by {:e}", r.frozen_flux);
+}
+
+/// Bennett's pinch out to 2a (where Kadomtsev's m = 0 criterion holds everywhere) at
+/// 20 particles across a: over 10 Alfvén transit times the mass-weighted L1 departure
+/// of the density from the profile stays below 1 % (measured 0.34 %), the total flux
+/// is unchanged to round-off, and the energy balance (kinetic + internal + magnetic −
+/// the drive's work) within 2e-3 (measured 6.4e-4: a magnetised particle's internal
+/// energy follows its own equation, so the sum is conserved to truncation error).
+#[test]
+fn a_bennett_pinch_stays_at_rest_for_ten_alfven_transits() {
+    let r = pinch::equilibrium(true, 20, 2.0, 4, 10.0).unwrap_or_else(|e| panic!("{e}"));
+    assert!(r.density_drift < 0.01, "density drift {}", r.density_drift);
+    assert!(r.flux_change.abs() < 1e-12, "flux changed by {:e}", r.flux_change);
+    assert!(r.energy_change.abs() < 2e-3, "energy balance changed by {:e}", r.energy_change);
+}
+
+/// The seed's current pulse driving a column of nearly isothermal gas (γ = 1.01, shock
+/// compression 201: the snowplow's thin sheet) follows the snowplow model within 15 %
+/// until its sheet reaches 0.2 R0 at 0.9 µs (measured 8.3 %, at the end). The total
+/// energy less what the drive delivered is conserved: the field stays outside (no flux
+/// inside), and the drive's work enters each particle's total energy.
+#[test]
+fn a_thin_shell_implosion_follows_the_snowplow_and_conserves_energy() {
+    let text = pinch::column_text(50, 4, 0.9e-6, 1.01);
+    let r = pinch::implosion(&text, "column.toml", 0.9e-6, 2e-8).unwrap_or_else(|e| panic!("{e}"));
+    assert!(r.worst < 0.15, "radius off the snowplow by {} at worst: {:?}", r.worst, r.trajectory);
+    assert!(r.energy_change.abs() < 1e-9, "energy balance changed by {:e} of the delivered", r.energy_change);
+}
