@@ -40,3 +40,29 @@ fn a_thin_shell_implosion_follows_the_snowplow_and_conserves_energy() {
     assert!(r.worst < 0.15, "radius off the snowplow by {} at worst: {:?}", r.worst, r.trajectory);
     assert!(r.energy_change.abs() < 1e-9, "energy balance changed by {:e} of the delivered", r.energy_change);
 }
+
+/// A driven pinch with a field inside (a Bennett profile under the column's current
+/// pulse) gives the same bits on one and two threads: the drive's limit on the step and
+/// its delivered energy are reduced in a fixed order.
+#[test]
+fn a_driven_magnetised_pinch_gives_the_same_bits_on_one_and_two_threads() {
+    let (text, _) = pinch::equilibrium_text(true, 10, 2.0, 4, 2.0);
+    let text = text.replace(
+        "current = { type = \"constant\"",
+        "current = { type = \"pulse\", peak = 1.2e6, rise = 5.0e-8, fall = 5.0e-7 }\n# was { type = \"constant\"",
+    );
+    let go = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
+        pool.install(|| {
+            let s = hefp_scenario::Scenario::parse(&text, "pinch.toml").unwrap_or_else(|e| panic!("{e}"));
+            let mut sim = s.build().unwrap_or_else(|e| panic!("{e}"));
+            for _ in 0..60 {
+                sim.step(1.0).unwrap_or_else(|e| panic!("{e}"));
+            }
+            (sim.particles, sim.driven_energy.to_bits())
+        })
+    };
+    let (a, b) = (go(1), go(2));
+    assert!(a.1 != 0.0f64.to_bits(), "the drive delivered nothing");
+    assert_eq!(a, b);
+}

@@ -29,3 +29,23 @@ fn restart_from_a_checkpoint_gives_the_same_bits() {
         .count();
     assert_eq!(leftovers, 0);
 }
+
+/// The same for a current-driven pinch: the flux, the field, the drive and the energy it
+/// delivered travel with the checkpoint.
+#[test]
+fn a_driven_pinch_restarts_to_the_same_bits() {
+    let text = hefp::pinch::column_text(20, 4, 2.0e-7, 5.0 / 3.0)
+        + "[output]\ntimes = [1.0e-7, 2.0e-7]\nfields = [\"rho\", \"bphi\"]\ncheckpoint_every = 0.6e-7\n";
+    let scenario = Scenario::parse(&text, "pinch.toml").expect("valid");
+    let plan = RunPlan::from_scenario(&scenario);
+    let parent = tempfile::tempdir().expect("tempdir");
+    let whole = run::new_run_dir(parent.path(), "whole").expect("dir");
+    let a = run::run(Start::Fresh(scenario.build().expect("builds")), &plan, &whole, Verbosity::Quiet).expect("runs");
+    let state = run::load_checkpoint(&whole).expect("checkpoint");
+    assert!(state.sim.time >= 1.2e-7 && state.sim.time < 2.0e-7, "checkpoint at {}", state.sim.time);
+    let again = run::new_run_dir(parent.path(), "again").expect("dir");
+    let b = run::run(Start::Resume(state), &plan, &again, Verbosity::Quiet).expect("resumes");
+    assert_eq!(a.steps, b.steps);
+    assert_eq!(a.particles, b.particles, "restarted run differs");
+    assert!(a.totals.driven > 0.0 && a.totals.driven == b.totals.driven, "{} vs {}", a.totals.driven, b.totals.driven);
+}
