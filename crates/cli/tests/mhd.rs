@@ -47,15 +47,13 @@ fn a_thin_shell_implosion_follows_the_snowplow_and_conserves_energy() {
 #[test]
 fn a_driven_magnetised_pinch_gives_the_same_bits_on_one_and_two_threads() {
     let (text, _) = pinch::equilibrium_text(true, 10, 2.0, 4, 2.0);
-    let text = text.replace(
-        "current = { type = \"constant\"",
-        "current = { type = \"pulse\", peak = 1.2e6, rise = 5.0e-8, fall = 5.0e-7 }\n# was { type = \"constant\"",
-    );
+    let mut scenario = hefp_scenario::Scenario::parse(&text, "pinch.toml").unwrap_or_else(|e| panic!("{e}"));
+    let pulse = hefp_core::mhd::Waveform::Pulse { peak: 1.2e6, rise: 5.0e-8, fall: 5.0e-7 };
+    scenario.mhd.as_mut().expect("[mhd]").current = Some(pulse);
     let go = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
         pool.install(|| {
-            let s = hefp_scenario::Scenario::parse(&text, "pinch.toml").unwrap_or_else(|e| panic!("{e}"));
-            let mut sim = s.build().unwrap_or_else(|e| panic!("{e}"));
+            let mut sim = scenario.build().unwrap_or_else(|e| panic!("{e}"));
             for _ in 0..60 {
                 sim.step(1.0).unwrap_or_else(|e| panic!("{e}"));
             }

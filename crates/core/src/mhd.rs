@@ -207,10 +207,6 @@ impl SurfacePressure {
             self.uniform
         }
     }
-
-    pub fn is_zero(&self) -> bool {
-        self.uniform == 0.0 && self.per_r2 == 0.0
-    }
 }
 
 /// A Z-pinch equilibrium (`dp/dr = −j_z B_φ`) laid as a body's initial state (RZ).

@@ -344,8 +344,8 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                     // the face moves with the release to that pressure, or, where it
                     // pushes harder than the particle, with the strong-shock piston.
                     // Not on the slivers that round-off leaves where a face was cut on
-                    // one side only (10⁻¹⁶ to 10⁻¹⁴ spacings long, inside a body too, where the current's
-                    // 1/r² would be read at their radius).
+                    // one side only (10⁻¹⁶ to 10⁻¹⁴ spacings long, inside a body too,
+                    // where the current's 1/r² would be read at their radius).
                     let surface = f.len > SURFACE_FACE * cells.area[i].sqrt();
                     let p_ext = if surface { set.surface.at(f.mx) } else { 0.0 };
                     if surface {
