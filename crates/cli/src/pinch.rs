@@ -1135,13 +1135,22 @@ fn thermoelectric_box(
         let t = te(p.x[i], p.y[i]);
         p.e_electron[i] = ci * t;
         p.e[i] = 2.0 * ci * t;
+    }
+    scale_field(&mut sim, field);
+    Ok(sim)
+}
+
+/// Sets the field of a run built with a unit field to `field(x, y)` (T), with its
+/// flux and magnetic energy, and the EOS to match.
+fn scale_field(sim: &mut Simulation, field: impl Fn(f64, f64) -> f64) {
+    let p = &mut sim.particles;
+    for i in 0..p.len() {
         let b = field(p.x[i], p.y[i]);
         p.flux[i] *= b;
         p.bphi[i] *= b;
         p.emag[i] *= b * b;
     }
     sim.update_eos();
-    Ok(sim)
 }
 
 /// The density (kg/m³) of the thermoelectric boxes: `n_e = 10²⁴ m⁻³` of neon.
@@ -1312,5 +1321,316 @@ pub fn thermoelectric_heat(per_length: usize) -> Result<ThermoelectricHeatResult
         peak,
         field_l1: field_num / field_den,
         energy_change: (with.totals().energy() - without.totals().energy() - e0) / all,
+    })
+}
+
+/// `[mhd]`'s lines for a gas that radiates with fixed Rosseland and Planck lengths (m).
+fn radiating(rosseland: f64, planck: f64) -> String {
+    format!("radiation = {{ type = \"constant\", rosseland_length = {rosseland}, planck_length = {planck} }}")
+}
+
+/// Matter's and radiation's energy density (J/m³) of `sim`, volume-weighted.
+fn matter_and_radiation(sim: &Simulation) -> (f64, f64, f64) {
+    let p = &sim.particles;
+    let volume: f64 = (0..p.len()).map(|i| p.mass[i] / p.rho[i]).sum();
+    let t = sim.totals();
+    (t.internal / volume, t.radiation / volume, volume)
+}
+
+#[derive(Clone, Debug)]
+pub struct RadiationExchangeResult {
+    pub steps: u64,
+    /// Largest |T/T_ode − 1| and |U/U_ode − 1| over the samples.
+    pub worst_temperature: f64,
+    pub worst_radiation: f64,
+    /// `(t, T, U, T ode, U ode)` (s, K, J/m³).
+    pub samples: Vec<(f64, f64, f64, f64, f64)>,
+    /// Change of the total energy over its start.
+    pub energy_change: f64,
+}
+
+/// Matter and radiation coming to equilibrium in a uniform gas at rest (ρ = 0.01 kg/m³,
+/// c_v = 10⁵ J/(kg K), T = 10⁶ K and no radiation at the start; l_P = 100 m; 4 × 4
+/// particles of `spacing` (m), periodic, planar) against the ODE
+/// `ρ c_v dT/dt = −(c/l_P)(a T⁴ − U) = −dU/dt` by RK4, over 0.5 µs (about four of its
+/// e-folding times): it ends at T = 7.4×10⁵ K with a quarter of the energy in the
+/// radiation. The steps are held to a hundredth of the run.
+pub fn radiation_exchange(spacing: f64) -> Result<RadiationExchangeResult> {
+    use hefp_core::opacity::{LIGHT_SPEED, RADIATION_CONSTANT};
+    let (rho, cv, t0, planck, end) = (0.01f64, 1.0e5f64, 1.0e6f64, 100.0f64, 5.0e-7f64);
+    let text = neon_box("radiation_exchange", end, spacing, &radiating(1.0, planck), (rho, cv * t0, cv));
+    let mut sim = build(&text, "radiation_exchange.toml")?;
+    let total0 = sim.totals().energy();
+    let rate = |(t, u): (f64, f64)| {
+        let q = LIGHT_SPEED / planck * (RADIATION_CONSTANT * t.powi(4) - u);
+        (-q / (rho * cv), q)
+    };
+    let (mut reference, mut t_reference) = ((t0, 0.0), 0.0);
+    let (mut samples, mut worst_t, mut worst_u) = (Vec::new(), 0.0f64, 0.0f64);
+    for k in 1..=100 {
+        let t = k as f64 * end / 100.0;
+        run_steps(&mut sim, t).map_err(|e| anyhow!("radiation exchange: {e}"))?;
+        if k % 10 == 0 {
+            rk4(rate, &mut reference, t_reference, sim.time, end * 1e-5);
+            t_reference = sim.time;
+            let (matter, radiation, _) = matter_and_radiation(&sim);
+            let temperature = matter / (rho * cv);
+            worst_t = worst_t.max((temperature / reference.0 - 1.0).abs());
+            worst_u = worst_u.max((radiation / reference.1 - 1.0).abs());
+            samples.push((sim.time, temperature, radiation, reference.0, reference.1));
+        }
+    }
+    Ok(RadiationExchangeResult {
+        steps: sim.step,
+        worst_temperature: worst_t,
+        worst_radiation: worst_u,
+        samples,
+        energy_change: sim.totals().energy() / total0 - 1.0,
+    })
+}
+
+#[derive(Clone, Debug)]
+pub struct SurfaceLossResult {
+    pub per_length: usize,
+    pub steps: u64,
+    /// Largest |E/E_ode − 1| of the slab's energy (matter and radiation) over the samples.
+    pub worst: f64,
+    /// `(t, E, E ode)` (s, J/m² of slab face).
+    pub samples: Vec<(f64, f64, f64)>,
+    /// Change of the balance (the energy less what left) over what left.
+    pub energy_change: f64,
+    /// The fraction of the start's energy that left.
+    pub lost: f64,
+}
+
+/// The seed's surface loss (88): a thick slab (l_P = 1 nm, so U = a T⁴, and l_R =
+/// 1000 km, so T is uniform), 10 mm of gas (ρ = 1 kg/m³, c_v = 1000 J/(kg K), γ = 1.001
+/// so that it hardly moves) at 10⁵ K between two free surfaces, `per_length` particles
+/// across it, four rows periodic, loses `c U/2 = 2 σ T⁴` through each face:
+/// `d/dt [L (ρ c_v T + a T⁴)] = −4 σ T⁴`, by RK4 in the energy. Over 100 ns it loses
+/// half its energy.
+pub fn surface_loss(per_length: usize) -> Result<SurfaceLossResult> {
+    use hefp_core::opacity::{RADIATION_CONSTANT as A, STEFAN_BOLTZMANN};
+    let (l, rho, cv, t0, end) = (0.01f64, 1.0f64, 1000.0f64, 1.0e5f64, 1.0e-7f64);
+    let s = l / per_length as f64;
+    let ly = 4.0 * s;
+    let text = head("surface_loss", "planar", end, (-l, 2.0 * l, ly), &["free", "free"], "periodic")
+        + &gas_body(
+            &radiating(1e6, 1e-9),
+            "gas",
+            1.001,
+            &format!("specific_heat = {cv}\n"),
+            [l, ly],
+            s,
+            &format!("density = {rho}, energy = {}", cv * t0),
+        );
+    let mut sim = build(&text, "surface_loss.toml")?;
+    let balance0 = sim.totals().balance();
+    // The energy per unit face E(T) = L (ρ c_v T + a T⁴), and its inverse by Newton.
+    let energy = |t: f64| l * (rho * cv * t + A * t.powi(4));
+    let temperature = |e: f64| {
+        let mut t = e / (l * rho * cv);
+        for _ in 0..50 {
+            t -= (energy(t) - e) / (l * (rho * cv + 4.0 * A * t.powi(3)));
+        }
+        t
+    };
+    let rate = |(e, _): (f64, f64)| (-4.0 * STEFAN_BOLTZMANN * temperature(e).powi(4), 0.0);
+    let e0 = l * rho * cv * t0;
+    let (mut reference, mut t_reference) = ((e0, 0.0), 0.0);
+    let (mut samples, mut worst) = (Vec::new(), 0.0f64);
+    for k in 1..=100 {
+        let t = k as f64 * end / 100.0;
+        run_steps(&mut sim, t).map_err(|e| anyhow!("surface loss: {e}"))?;
+        if k % 10 == 0 {
+            rk4(rate, &mut reference, t_reference, sim.time, end * 1e-5);
+            t_reference = sim.time;
+            let tot = sim.totals();
+            let e = (tot.internal + tot.kinetic + tot.radiation) / ly;
+            worst = worst.max((e / reference.0 - 1.0).abs());
+            samples.push((sim.time, e, reference.0));
+        }
+    }
+    let end = sim.totals();
+    Ok(SurfaceLossResult {
+        per_length,
+        steps: sim.step,
+        worst,
+        samples,
+        energy_change: (end.balance() - balance0) / -end.driven,
+        lost: -end.driven / (e0 * ly),
+    })
+}
+
+#[derive(Clone, Debug)]
+pub struct HeatWaveResult {
+    pub per_length: usize,
+    pub steps: u64,
+    /// `Σ V |T − T_exact| / Σ V (T_exact − T_bg)` at the end.
+    pub l1: f64,
+    /// The front (where T passes T_bg + 10 % of the centre's rise) over the exact one.
+    pub front_ratio: f64,
+    /// Change of the total energy over its start.
+    pub energy_change: f64,
+}
+
+/// The radiation's heat wave in an optically thick gas: Zel'dovich's nonlinear wave,
+/// `ρ c_v ∂T/∂t = ∂/∂x (κ0 T³ ∂T/∂x)` with `κ0 = 16 σ l_R/3`, whose exact solution
+/// from a plane source (Barenblatt–Pattle) is
+/// `T = τ^{-1/5} (C − (3/40) x² τ^{-2/5})^{1/3}`, `τ = κ0 t/(4 ρ c_v)`. Gas of
+/// ρ = 100 kg/m³, c_v = 10⁷ J/(kg K), γ = 1 + 10⁻¹⁰ (so that it stays put), l_R =
+/// 10 µm, l_P = 1 nm (U = a T⁴, a heat capacity 0.3 % of the matter's at the peak); the
+/// wave starts at 10⁷ K at its centre with its front at 2 mm and runs to 3 mm, on a
+/// background at 10⁵ K; walls at x = 0 (the plane of symmetry) and 6 mm,
+/// `per_length` particles over 6 mm, four rows periodic, in 200 steps.
+pub fn heat_wave(per_length: usize) -> Result<HeatWaveResult> {
+    use hefp_core::opacity::STEFAN_BOLTZMANN;
+    let (w, rho, cv, rosseland, tc0, front0, front1, t_bg) =
+        (6.0e-3f64, 100.0f64, 1.0e7f64, 1.0e-5f64, 1.0e7f64, 2.0e-3f64, 3.0e-3f64, 1.0e5f64);
+    let kappa0 = 16.0 * STEFAN_BOLTZMANN * rosseland / 3.0;
+    let tau_of = |t: f64| kappa0 * t / (4.0 * rho * cv);
+    // At τ0 the centre is at tc0 and the front at front0: front² = (40/3) C τ^{2/5},
+    // C = (T_c τ^{1/5})³.
+    let tau0 = 3.0 * front0 * front0 / (40.0 * tc0.powi(3));
+    let c = (tc0 * tau0.powf(0.2)).powi(3);
+    let tau1 = tau0 * (front1 / front0).powi(5);
+    let (t0, t1) = (4.0 * rho * cv * tau0 / kappa0, 4.0 * rho * cv * tau1 / kappa0);
+    let exact = |x: f64, t: f64| {
+        let tau = tau_of(t);
+        let core = c - 3.0 / 40.0 * x * x * tau.powf(-0.4);
+        if core > 0.0 {
+            (tau.powf(-0.2) * core.cbrt()).max(t_bg)
+        } else {
+            t_bg
+        }
+    };
+    let s = w / per_length as f64;
+    let ly = 4.0 * s;
+    let text = head("heat_wave", "planar", t1 - t0, (0.0, w, ly), &["wall", "wall"], "periodic")
+        + &gas_body(
+            &radiating(rosseland, 1e-9),
+            "gas",
+            1.0 + 1e-10,
+            &format!("specific_heat = {cv}\n"),
+            [w, ly],
+            s,
+            &format!("density = {rho}, energy = {}", cv * t_bg),
+        );
+    let mut sim = build(&text, "heat_wave.toml")?;
+    for i in 0..sim.particles.len() {
+        sim.particles.e[i] = cv * exact(sim.particles.x[i], t0);
+    }
+    sim.update_eos();
+    let total0 = sim.totals().energy();
+    for k in 1..=200 {
+        run_steps(&mut sim, k as f64 * (t1 - t0) / 200.0).map_err(|e| anyhow!("heat wave: {e}"))?;
+    }
+    let p = &sim.particles;
+    let (mut num, mut den) = (0.0, 0.0);
+    let mut profile: Vec<(f64, f64)> = Vec::new();
+    for i in 0..p.len() {
+        let (v, te) = (p.mass[i] / p.rho[i], exact(p.x[i], t1));
+        let t = p.e[i] / cv;
+        num += v * (t - te).abs();
+        den += v * (te - t_bg);
+        profile.push((p.x[i], t));
+    }
+    profile.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let level = t_bg + 0.1 * (exact(0.0, t1) - t_bg);
+    let crossing = |f: &dyn Fn(f64) -> f64| -> f64 {
+        let k = profile.iter().position(|q| f(q.0) < level).unwrap_or(profile.len() - 1).max(1);
+        let ((x0, _), (x1, _)) = (profile[k - 1], profile[k]);
+        let (y0, y1) = (f(x0), f(x1));
+        x0 + (x1 - x0) * (y0 - level) / (y0 - y1)
+    };
+    let temperature_at = |x: f64| {
+        let k = profile.partition_point(|q| q.0 < x).clamp(1, profile.len() - 1);
+        let ((x0, y0), (x1, y1)) = (profile[k - 1], profile[k]);
+        y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+    };
+    let front = crossing(&temperature_at);
+    let exact_front = crossing(&|x| exact(x, t1));
+    Ok(HeatWaveResult {
+        per_length,
+        steps: sim.step,
+        l1: num / den,
+        front_ratio: front / exact_front,
+        energy_change: sim.totals().energy() / total0 - 1.0,
+    })
+}
+
+#[derive(Clone, Debug)]
+pub struct HallResult {
+    pub per_radius: usize,
+    pub substeps: usize,
+    /// `Σ V |∂B/∂t − exact| / Σ V |exact|` over r < 0.7 R.
+    pub l1: f64,
+    /// The exact rate's largest |∂B/∂t| / B0 there (1/s).
+    pub peak: f64,
+    /// The total's change less the other run's, over the field's energy.
+    pub energy_change: f64,
+}
+
+/// The Hall drift of an azimuthal field along the axis: a plasma column (RZ, R = 1 cm
+/// inside a wall, periodic over λ = 1 cm in z, n_e = 10²⁴ m⁻³ uniform, Z = 1, cold) carrying
+/// `B = B0 (r/R)(1 + ½ sin kz)`, B0 = 1 T, for 10 ns (the Hall speed `2B/(e n_e μ0 r)`
+/// ≈ 1 km/s moves the field by 0.3 % of itself; the plasma hardly moves). Exact
+/// (uniform n_e): `∂B/∂t = (1/(e n_e μ0 r)) ∂(B²)/∂z`. Measured: each particle's field
+/// less that of the run without the term, over the time; `per_radius` across R.
+pub fn hall_drift(per_radius: usize) -> Result<HallResult> {
+    use hefp_core::resistivity::ELEMENTARY_CHARGE;
+    let (radius, lambda, ne, b0, end) = (0.01f64, 0.01f64, 1e24f64, 1.0f64, 1e-8f64);
+    let mi = 3.35e-26f64;
+    let k = 2.0 * PI / lambda;
+    let s = radius / per_radius as f64;
+    let field = |r: f64, z: f64| b0 * (r / radius) * (1.0 + 0.5 * (k * z).sin());
+    let column = |on: bool| -> Result<Simulation> {
+        let text = head("hall_drift", "axisymmetric", end, (0.0, radius, lambda), &["axis", "wall"], "periodic")
+            + &gas_body(
+                &format!("plasma = {{ ion_mass = {mi}, charge = 1.0 }}\nhall = {on}"),
+                "plasma",
+                5.0 / 3.0,
+                "",
+                [radius, lambda],
+                s,
+                &format!("density = {}, pressure = 1.0, field = 1.0", ne * mi),
+            );
+        let mut sim = build(&text, "hall_drift.toml")?;
+        scale_field(&mut sim, field);
+        Ok(sim)
+    };
+    let (mut with, mut without) = (column(true)?, column(false)?);
+    let e0 = with.totals().energy() - without.totals().energy();
+    let magnetic0 = with.totals().magnetic;
+    let mut substeps = 0;
+    while with.time < end {
+        with.step(end).map_err(|e| anyhow!("Hall drift: {e}"))?;
+        substeps = substeps.max(with.hall_substeps);
+    }
+    run_steps(&mut without, end).map_err(|e| anyhow!("Hall drift, without: {e}"))?;
+    let exact = |r: f64, z: f64| {
+        let b = field(r, z);
+        let db_dz = b0 * (r / radius) * 0.5 * k * (k * z).cos();
+        2.0 * b * db_dz / (ELEMENTARY_CHARGE * ne * MU0 * r)
+    };
+    let reference: std::collections::HashMap<u64, f64> =
+        (0..without.particles.len()).map(|i| (without.particles.id[i], without.particles.bphi[i])).collect();
+    let p = &with.particles;
+    let (mut num, mut den, mut peak) = (0.0, 0.0, 0.0f64);
+    for i in 0..p.len() {
+        if p.x[i] < 0.7 * radius {
+            let volume = p.mass[i] / p.rho[i];
+            let rate = exact(p.x[i], p.y[i]);
+            num += volume * ((p.bphi[i] - reference[&p.id[i]]) / end - rate).abs();
+            den += volume * rate.abs();
+            peak = peak.max(rate.abs() / b0);
+        }
+    }
+    Ok(HallResult {
+        per_radius,
+        substeps,
+        l1: num / den,
+        peak,
+        energy_change: (with.totals().energy() - without.totals().energy() - e0) / magnetic0,
     })
 }

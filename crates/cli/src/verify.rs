@@ -1142,6 +1142,43 @@ fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
         )?;
     }
     writeln!(md, "\nTarget at 40 across: {}\n", pass(ok))?;
+    writeln!(md, "## Radiation and matter coming to equilibrium (uniform gas at rest, ρ = 0.01 kg/m³, c_v = 10⁵ J/(kg K), T = 10⁶ K and no radiation at the start, l_P = 100 m; 0.5 µs in 100 steps)\n\nAgainst the ODE ρ c_v dT/dt = −(c/l_P)(a T⁴ − U) = −dU/dt by RK4, sampled every 50 ns. Target: T and U within 1 % at every sample (the test suite's bound at 1 mm).\n\n| spacing, mm | steps | worst T/T_ode − 1 | worst U/U_ode − 1 | T, U at 0.5 µs | energy change |\n|---:|---:|---:|---:|---:|---:|")?;
+    let mut ok = true;
+    for spacing in [1e-3, 0.5e-3] {
+        let r = crate::pinch::radiation_exchange(spacing)?;
+        ok &= r.worst_temperature < 0.01 && r.worst_radiation < 0.01;
+        let (_, t, u, _, _) = r.samples.last().copied().unwrap_or_default();
+        writeln!(
+            md,
+            "| {} | {} | {:.3} % | {:.3} % | {t:.4e} K, {u:.4e} J/m³ | {:.1e} |",
+            spacing * 1e3,
+            r.steps,
+            100.0 * r.worst_temperature,
+            100.0 * r.worst_radiation,
+            r.energy_change
+        )?;
+    }
+    writeln!(md, "\nTarget: {}\n", pass(ok))?;
+    writeln!(md, "## The surface loss (88) of a thick slab (10 mm of gas at 10⁵ K between free surfaces, ρ = 1 kg/m³, c_v = 1000 J/(kg K), γ = 1.001, l_P = 1 nm, l_R = 1000 km; 100 ns in 100 steps)\n\nAgainst d/dt [L (ρ c_v T + a T⁴)] = −4 σ T⁴ (2 σ T⁴ = c U/2 through each face) by RK4. Energy: the change of the balance (the energy less what left) over what left. Target: the slab's energy within 1 % at every sample, at 10 across (the test suite's bound).\n\n| particles across | worst E/E_ode − 1 | fraction lost | energy change |\n|---:|---:|---:|---:|")?;
+    let mut ok = true;
+    for n in [10, 20, 40] {
+        let r = crate::pinch::surface_loss(n)?;
+        if n == 10 {
+            ok &= r.worst < 0.01;
+        }
+        writeln!(md, "| {n} | {:.3} % | {:.3} | {:.1e} |", 100.0 * r.worst, r.lost, r.energy_change)?;
+    }
+    writeln!(md, "\nTarget at 10 across: {}\n", pass(ok))?;
+    writeln!(md, "## Zel'dovich's radiative heat wave (thick gas, κ = 16 σ l_R T³/3, l_R = 10 µm; ρ = 100 kg/m³, c_v = 10⁷ J/(kg K); centre 10⁷ K, front from 2 mm to 3 mm over a background at 10⁵ K; walls at 0 and 6 mm; 200 steps)\n\nAgainst Barenblatt's exact solution T = τ^(−1/5) (C − (3/40) x² τ^(−2/5))^(1/3), τ = κ0 t/(4 ρ c_v). L1: Σ V |T − T_exact| / Σ V (T_exact − T_bg). Front: where T passes T_bg + 10 % of the centre's rise. Target: L1 within 3 % and the front within 2 % at 30 across (the test suite's bounds).\n\n| particles across 6 mm | L1(T) | front / exact | energy change |\n|---:|---:|---:|---:|")?;
+    let mut ok = true;
+    for n in [30, 60, 120 / scale] {
+        let r = crate::pinch::heat_wave(n)?;
+        if n == 30 {
+            ok &= r.l1 < 0.03 && (r.front_ratio - 1.0).abs() < 0.02;
+        }
+        writeln!(md, "| {n} | {:.2} % | {:.4} | {:.1e} |", 100.0 * r.l1, r.front_ratio, r.energy_change)?;
+    }
+    writeln!(md, "\nTarget at 30 across: {}\n", pass(ok))?;
     writeln!(md, "## Two-temperature relaxation (neon, ρ = 0.1 kg/m³, Z = 8, T_e = 100 eV and T_i = 10 eV at the start, at rest; 3 ns)\n\nAgainst the exchange ODE by RK4 in 10⁵ steps. Stiffness: the largest (1 + Z) ν Δt of the steps. Target: within 0.5 % (the test suite's bound).\n\n| spacing, µm | steps | (1 + Z) ν Δt | worst |T/T_ode − 1| | T_e, T_i at 3 ns, eV | energy change |\n|---:|---:|---:|---:|---:|---:|")?;
     let mut ok = true;
     for spacing in [25e-6, 50e-6, 200e-6] {

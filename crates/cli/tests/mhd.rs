@@ -183,6 +183,53 @@ fn a_slab_cools_into_walls_at_a_temperature_as_the_heat_equation_says() {
     assert!(r.energy_change.abs() < 1e-9, "energy balance changed by {:e} of the walls' heat", r.energy_change);
 }
 
+/// Radiation and matter come to equilibrium as their ODE says: a uniform gas at 10⁶ K
+/// with no radiation, l_P = 100 m, within 1 % in T and in U at every sample (measured
+/// 0.040 % and 0.34 %, the first sample's, backward Euler's lag), the energy conserved
+/// to the solver's tolerance.
+#[test]
+fn radiation_and_matter_exchange_energy_as_their_ode_says() {
+    let r = pinch::radiation_exchange(1e-3).unwrap_or_else(|e| panic!("{e}"));
+    assert!(r.worst_temperature < 0.01, "T off by {}: {:?}", r.worst_temperature, r.samples);
+    assert!(r.worst_radiation < 0.01, "U off by {}: {:?}", r.worst_radiation, r.samples);
+    assert!(r.energy_change.abs() < 1e-9, "energy changed by {:e}", r.energy_change);
+}
+
+/// The seed's surface loss (88): a thick slab loses `c U/2 = 2 σ T⁴` through each free
+/// face, its energy within 1 % of the ODE at every sample (measured 0.56 % at 10 across,
+/// the same at 20 and 40: backward Euler over 100 steps), and what left is what the
+/// slab lost (to the solver's tolerance; measured 5e-9).
+#[test]
+fn a_thick_slab_radiates_two_sigma_t_to_the_fourth_from_each_face() {
+    let r = pinch::surface_loss(10).unwrap_or_else(|e| panic!("{e}"));
+    assert!(r.worst < 0.01, "energy off by {}: {:?}", r.worst, r.samples);
+    assert!(r.lost > 0.3, "only {} of the energy left", r.lost);
+    assert!(r.energy_change.abs() < 1e-6, "energy balance changed by {:e} of what left", r.energy_change);
+}
+
+/// Radiation diffusion in a thick gas: Zel'dovich's heat wave (κ = 16 σ l_R T³/3) from
+/// its front at 2 mm to 3 mm against Barenblatt's exact solution, L1 within 3 %
+/// (measured 1.10 % at 30 across, 1.00 % at 60) and its front within 2 % (+0.42 %),
+/// the energy conserved to the solver's tolerance.
+#[test]
+fn a_radiative_heat_wave_runs_as_zeldovich_s_exact_solution() {
+    let r = pinch::heat_wave(30).unwrap_or_else(|e| panic!("{e}"));
+    assert!(r.l1 < 0.03, "L1 {}", r.l1);
+    assert!((r.front_ratio - 1.0).abs() < 0.02, "front at {} of the exact", r.front_ratio);
+    assert!(r.energy_change.abs() < 1e-9, "energy changed by {:e}", r.energy_change);
+}
+
+/// The Hall term carries an azimuthal field along the axis at `2B/(e n_e μ0 r)`: in a
+/// uniform column, `∂B/∂t = (1/(e n_e μ0 r)) ∂(B²)/∂z` within 2 % (L1 over r < 0.7 R;
+/// measured 1.02 % at 40 across R, 3.4 % at 20, 6.3 % at 10), the energy balance within
+/// 1e-3 of the field's energy (measured 1.7e-4: the upwinding's diffusion, not returned).
+#[test]
+fn the_hall_term_drifts_the_field_along_the_axis_at_its_exact_rate() {
+    let r = pinch::hall_drift(40).unwrap_or_else(|e| panic!("{e}"));
+    assert!(r.l1 < 0.02, "L1 {} of ∂B/∂t", r.l1);
+    assert!(r.energy_change.abs() < 1e-3, "energy changed by {:e} of the field's", r.energy_change);
+}
+
 /// The Biermann battery: crossed density and temperature gradients make the field
 /// `−(k/(e n_e)) ∇n_e × ∇T_e t` within 1 % (measured 0.35 % at 40 across; 0.87 % at
 /// 20, 4 % at 10) away from the walls, and the electrons pay for its energy (the

@@ -96,6 +96,7 @@ pub fn merged(a: ParticleInit, b: ParticleInit) -> ParticleInit {
         e_electron: (a.mass * a.e_electron + b.mass * b.e_electron) / m,
         charge: (a.mass * a.charge + b.mass * b.charge) / m,
         e_ionisation: (a.mass * a.e_ionisation + b.mass * b.e_ionisation) / m,
+        e_radiation: (a.mass * a.e_radiation + b.mass * b.e_radiation) / m,
     }
 }
 

@@ -24,8 +24,11 @@ pub struct Totals {
     /// Magnetic energy `Σ B² V/(2μ0)` of the particles (J; J/m planar).
     #[serde(default)]
     pub magnetic: f64,
+    /// Energy of the radiation the particles hold (J; J/m planar).
+    #[serde(default)]
+    pub radiation: f64,
     /// Energy delivered by the magnetic drive through the free surfaces since the
-    /// start, less the heat that walls held at a temperature took ([`crate::mhd`]; zero as [`Totals::of`] leaves it: see `Simulation::totals`).
+    /// start, less the heat that walls held at a temperature took and the radiation that left ([`crate::mhd`]; zero as [`Totals::of`] leaves it: see `Simulation::totals`).
     #[serde(default)]
     pub driven: f64,
 }
@@ -40,14 +43,15 @@ impl Totals {
             t.momentum_y += m * p.vy[i];
             t.kinetic += 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
             t.internal += m * (p.e[i] + p.e_ionisation[i]);
+            t.radiation += m * p.e_radiation[i];
             t.magnetic += m * p.emag[i];
         }
         t
     }
 
-    /// Kinetic, internal, gravitational and magnetic energy.
+    /// Kinetic, internal, gravitational, magnetic and radiation energy.
     pub fn energy(&self) -> f64 {
-        self.kinetic + self.internal + self.gravitational + self.magnetic
+        self.kinetic + self.internal + self.gravitational + self.magnetic + self.radiation
     }
 
     /// The energy less what the drive delivered: conserved.

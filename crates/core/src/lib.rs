@@ -20,6 +20,7 @@ pub mod ionisation;
 pub mod material;
 pub mod mhd;
 pub mod neighbours;
+pub mod opacity;
 pub mod order;
 pub mod particles;
 pub mod physics;

@@ -44,6 +44,7 @@
 
 use crate::conductivity::Conductivity;
 use crate::ionisation::Ionisation;
+use crate::opacity::Opacity;
 use crate::resistivity::{Plasma, Resistivity};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -201,9 +202,18 @@ pub struct Mhd {
     /// temperatures).
     #[serde(default)]
     pub thermoelectric: bool,
+    /// The Hall term `j×B/(e n_e)` in Ohm's law ([`crate::physics::hall`]; needs the
+    /// plasma's ions).
+    #[serde(default)]
+    pub hall: bool,
     /// The ions' heat conduction with this conductivity (needs two temperatures).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ion_conduction: Option<Conductivity>,
+    /// Radiation transport with this opacity ([`crate::physics::radiation`]): the
+    /// electrons radiate with two temperatures, the gas otherwise, and the radiation
+    /// leaves through the free surface.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radiation: Option<Opacity>,
 }
 
 impl Mhd {
@@ -230,6 +240,7 @@ impl Mhd {
             }
         }
         self.ion_conduction.as_ref().map_or(Ok(()), Conductivity::validate)?;
+        self.radiation.as_ref().map_or(Ok(()), Opacity::validate)?;
         if self.ion_conduction.is_some() && !self.two_temperature {
             return Err("ion_conduction needs the ions' own temperature: set two_temperature = true".into());
         }
@@ -263,6 +274,16 @@ impl Mhd {
                     "a Braginskii conduction needs the plasma's ions: add plasma = { ion_mass (kg), charge }".into()
                 );
             }
+            if self.hall {
+                return Err(
+                    "the Hall term needs the plasma's ions for n_e: add plasma = { ion_mass (kg), charge }".into()
+                );
+            }
+            if self.radiation.as_ref().is_some_and(Opacity::needs_plasma) {
+                return Err(
+                    "a free-free opacity needs the plasma's ions: add plasma = { ion_mass (kg), charge }".into()
+                );
+            }
             if self.resistivity.as_ref().is_some_and(Resistivity::needs_plasma) {
                 return Err(
                     "a Spitzer resistivity needs the plasma's ions: add plasma = { ion_mass (kg), charge }".into()
@@ -285,6 +306,7 @@ impl Mhd {
             || self.ionisation.is_some()
             || self.conduction.is_some()
             || self.ion_conduction.is_some()
+            || self.radiation.is_some()
             || self.resistivity.as_ref().is_some_and(Resistivity::needs_plasma)
     }
 

@@ -83,6 +83,10 @@ pub struct Particles {
     pub charge: Vec<f64>,
     #[serde(default)]
     pub e_ionisation: Vec<f64>,
+    /// The specific energy `U/ρ` (J/kg) of the radiation a radiating gas holds
+    /// ([`crate::physics::radiation`]); 0 otherwise.
+    #[serde(default)]
+    pub e_radiation: Vec<f64>,
     /// Next id to hand out on insertion.
     pub next_id: u64,
 }
@@ -146,6 +150,7 @@ scalar_fields!(
     e_electron,
     charge,
     e_ionisation,
+    e_radiation,
 );
 
 /// Field by field, so that `clone_from` reuses the arrays it overwrites (the step
@@ -200,6 +205,8 @@ pub struct ParticleInit {
     /// Mean ion charge and ionisation energy (J/kg), a plasma's only.
     pub charge: f64,
     pub e_ionisation: f64,
+    /// The radiation's specific energy (J/kg).
+    pub e_radiation: f64,
 }
 
 impl Particles {
@@ -248,6 +255,7 @@ impl Particles {
         self.e_electron.push(q.e_electron);
         self.charge.push(q.charge);
         self.e_ionisation.push(q.e_ionisation);
+        self.e_radiation.push(q.e_radiation);
     }
 
     pub fn get(&self, i: usize) -> ParticleInit {
@@ -277,6 +285,7 @@ impl Particles {
             e_electron: self.e_electron[i],
             charge: self.charge[i],
             e_ionisation: self.e_ionisation[i],
+            e_radiation: self.e_radiation[i],
         }
     }
 
@@ -307,6 +316,7 @@ impl Particles {
         self.e_electron[i] = q.e_electron;
         self.charge[i] = q.charge;
         self.e_ionisation[i] = q.e_ionisation;
+        self.e_radiation[i] = q.e_radiation;
     }
 
     /// Removes the particles whose `remove` flag is set, keeping the order of the rest
@@ -344,6 +354,7 @@ impl Particles {
             &mut self.e_electron,
             &mut self.charge,
             &mut self.e_ionisation,
+            &mut self.e_radiation,
         ] {
             f.resize(n, 0.0);
         }

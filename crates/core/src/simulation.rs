@@ -31,9 +31,11 @@ use crate::particles::Particles;
 use crate::physics::conduction::{self, Conduction};
 use crate::physics::continuum::{self, Rates, Settings};
 use crate::physics::exterior::Exterior;
+use crate::physics::hall::{self, Hall};
 use crate::physics::induction::{self, Induction};
 use crate::physics::pair_flux::Viscosity;
 use crate::physics::points::Points;
+use crate::physics::radiation::{self, Radiation};
 use crate::physics::thermoelectric::{self, Thermoelectric};
 use crate::resistivity::{Plasma, BOLTZMANN, ELEMENTARY_CHARGE};
 use crate::stencil::Stencils;
@@ -315,6 +317,7 @@ struct Workspace {
     electron_te: Vec<f64>,
     battery_emag: Vec<f64>,
     thermoelectric: Thermoelectric,
+    hall: Hall,
     electron_capacity: Vec<f64>,
     electron_gain: Vec<f64>,
     /// Which free faces see the magnetic drive (the outside's, not a hole's).
@@ -326,6 +329,28 @@ struct Workspace {
     kappa: Vec<f64>,
     conducted: Vec<f64>,
     capacity: Vec<f64>,
+    /// The carrier's specific heat (J/(kg K)) of each particle, 0 where it has none.
+    specific: Vec<f64>,
+    /// Radiation transport: its solver, each particle's radiation energy density
+    /// (J/m³), and its Rosseland and Planck lengths (m).
+    radiation: Radiation,
+    radiation_density: Vec<f64>,
+    rosseland: Vec<f64>,
+    planck: Vec<f64>,
+}
+
+/// The cloud, cells and stencils of the step's end, for the explicit field terms.
+macro_rules! end_of_step {
+    ($w:expr, $axisymmetric:expr) => {
+        crate::physics::points::EndOfStep {
+            points: &$w.points,
+            cells: &$w.cells,
+            list: &$w.list,
+            stencils: &$w.stencils,
+            taking_part: &$w.gas,
+            axisymmetric: $axisymmetric,
+        }
+    };
 }
 
 #[derive(Clone, Debug)]
@@ -353,6 +378,8 @@ pub struct Simulation {
     pub degenerate_stencils: usize,
     /// Sub-steps the thermoelectric terms took in the last step (not part of the state).
     pub thermoelectric_substeps: usize,
+    /// The sub-steps the Hall term took in the last step.
+    pub hall_substeps: usize,
     /// Wall time per phase (not part of the state: a restart starts it from zero).
     pub times: PhaseTimes,
     work: Workspace,
@@ -385,6 +412,7 @@ impl Simulation {
             driven_energy: 0.0,
             degenerate_stencils: 0,
             thermoelectric_substeps: 0,
+            hall_substeps: 0,
             times: PhaseTimes::default(),
             work: Workspace::default(),
         };
@@ -449,6 +477,7 @@ impl Simulation {
             driven_energy: c.driven_energy,
             degenerate_stencils: 0,
             thermoelectric_substeps: 0,
+            hall_substeps: 0,
             times: PhaseTimes::default(),
             work: Workspace::default(),
         };
@@ -797,6 +826,7 @@ impl Simulation {
         self.compress_electrons();
         self.diffuse_field(dt, self.time + dt)?;
         self.conduct_heat(dt)?;
+        self.radiate(dt)?;
         // Strang: the exchange between two halves of the ionisation.
         self.ionise(0.5 * dt);
         self.relax_electrons(dt);
@@ -906,35 +936,14 @@ impl Simulation {
     fn conduct(&mut self, dt: f64, carrier: Carrier) -> Result<(), SimError> {
         let Some(mhd) = &self.mhd else { return Ok(()) };
         let model = if carrier == Carrier::Ions { &mhd.ion_conduction } else { &mhd.conduction };
-        let Some(model) = model else { return Ok(()) };
-        let plasma = mhd.ions();
-        let (p, mats) = (&mut self.particles, &self.materials);
-        let Workspace { gas, conducted, capacity, kappa, conducting, conduction, points, cells, .. } = &mut self.work;
-        // The specific heat of the conducting energy, J/(kg K): the electrons' `z c_i`,
-        // the ions' `c_i`, or the gas's `c_v`.
-        let specific = |i: usize| -> Option<f64> {
-            let cv = mats[p.material[i] as usize].specific_heat.filter(|_| gas[i])?;
-            let ci = two_temperature::ion_specific_heat(cv, plasma.charge);
-            Some(match carrier {
-                Carrier::Electrons => ci * p.charge[i],
-                Carrier::Ions => ci,
-                Carrier::Gas => cv,
-            })
-        };
-        let n = p.len();
-        conducting.clear();
-        conducting.extend((0..n).map(|i| specific(i).is_some()));
-        conducted.clear();
-        conducted.extend((0..n).map(|i| match (specific(i), carrier) {
-            (Some(c), Carrier::Electrons) => p.e_electron[i] / c,
-            (Some(c), Carrier::Ions) => (p.e[i] - p.e_electron[i]) / c,
-            (Some(c), Carrier::Gas) => p.e[i] / c,
-            (None, _) => 0.0,
-        }));
-        capacity.clear();
-        capacity.extend((0..n).map(|i| specific(i).map_or(0.0, |c| p.mass[i] * c)));
+        let Some(model) = model.clone() else { return Ok(()) };
+        let (plasma, wall_temperature) = (mhd.ions(), mhd.wall_temperature);
+        self.carrier_temperatures(carrier);
+        let p = &self.particles;
+        let Workspace { conducted, capacity, kappa, conducting, conduction, points, cells, specific, .. } =
+            &mut self.work;
         kappa.clear();
-        kappa.extend((0..n).map(|i| {
+        kappa.extend((0..p.len()).map(|i| {
             let ions = plasma.with_charge(p.charge[i]);
             match (conducting[i], carrier) {
                 (false, _) => 0.0,
@@ -949,7 +958,7 @@ impl Simulation {
             kappa,
             temperature: conducted,
             capacity,
-            wall_temperature: mhd.wall_temperature,
+            wall_temperature,
             axisymmetric: self.geometry.is_axisymmetric(),
             dt,
         };
@@ -960,18 +969,97 @@ impl Simulation {
             iterations: e.iterations,
             residual: e.residual,
         })?;
-        for i in 0..n {
-            if let Some(c) = specific(i) {
-                let de = c * (t[i] - conducted[i]);
-                p.e[i] += de;
-                if carrier == Carrier::Electrons {
-                    p.e_electron[i] += de;
-                }
-            }
-        }
+        give_heat(&mut self.particles, carrier, specific, conducted, t);
         // What the walls took left through the boundary, as the drive's energy came in.
         self.driven_energy -= to_walls;
         Ok(())
+    }
+
+    /// Radiation transport over the step on the cells at its end
+    /// ([`crate::physics::radiation`]): the electrons' energy with two temperatures,
+    /// the gas's otherwise, exchanged with the radiation the particles hold.
+    fn radiate(&mut self, dt: f64) -> Result<(), SimError> {
+        let Some(mhd) = &self.mhd else { return Ok(()) };
+        let Some(opacity) = mhd.radiation.clone() else { return Ok(()) };
+        let plasma = mhd.ions();
+        let carrier = if mhd.two_temperature { Carrier::Electrons } else { Carrier::Gas };
+        self.carrier_temperatures(carrier);
+        let p = &self.particles;
+        let w = &mut self.work;
+        w.radiation_density.clear();
+        w.radiation_density.extend((0..p.len()).map(|i| p.rho[i] * p.e_radiation[i]));
+        let lengths = (0..p.len()).map(|i| {
+            if w.conducting[i] {
+                opacity.lengths(p.rho[i], w.conducted[i], &plasma.with_charge(p.charge[i]))
+            } else {
+                (f64::INFINITY, f64::INFINITY)
+            }
+        });
+        (w.rosseland.clear(), w.planck.clear());
+        for (r, l) in lengths {
+            w.rosseland.push(r);
+            w.planck.push(l);
+        }
+        let step = radiation::Step {
+            points: &w.points,
+            cells: &w.cells,
+            exterior: &w.exterior,
+            radiating: &w.conducting,
+            temperature: &w.conducted,
+            capacity: &w.capacity,
+            energy: &w.radiation_density,
+            rosseland: &w.rosseland,
+            planck: &w.planck,
+            axisymmetric: self.geometry.is_axisymmetric(),
+            dt,
+        };
+        let report = w.radiation.radiate(&step).map_err(|e| SimError::Solver {
+            step: self.step,
+            time: self.time + dt,
+            what: "the radiation transport",
+            iterations: e.iterations,
+            residual: e.residual,
+        })?;
+        let p = &mut self.particles;
+        for i in 0..p.len() {
+            if w.conducting[i] {
+                p.e_radiation[i] = report.energy[i] / p.rho[i];
+            }
+        }
+        give_heat(p, carrier, &w.specific, &w.conducted, report.temperature);
+        // What left through the surface left the system, as the drive's energy came in.
+        self.driven_energy -= report.lost;
+        Ok(())
+    }
+
+    /// Fills the work's `specific` (J/(kg K), 0 where none), `conducting`, `conducted`
+    /// (K) and `capacity` (J/K; J/(K m) planar) with what the energy `carrier` holds:
+    /// the electrons' `z c_i`, the ions' `c_i`, or the gas's `c_v`.
+    fn carrier_temperatures(&mut self, carrier: Carrier) {
+        let plasma = self.mhd.as_ref().map_or(Plasma { ion_mass: 1.0, charge: 1.0 }, |m| m.ions());
+        let (p, mats) = (&self.particles, &self.materials);
+        let Workspace { gas, specific, conducted, capacity, conducting, .. } = &mut self.work;
+        specific.clear();
+        specific.extend((0..p.len()).map(|i| {
+            let Some(cv) = mats[p.material[i] as usize].specific_heat.filter(|_| gas[i]) else { return 0.0 };
+            let ci = two_temperature::ion_specific_heat(cv, plasma.charge);
+            match carrier {
+                Carrier::Electrons => ci * p.charge[i],
+                Carrier::Ions => ci,
+                Carrier::Gas => cv,
+            }
+        }));
+        conducting.clear();
+        conducting.extend(specific.iter().map(|&c| c > 0.0));
+        conducted.clear();
+        conducted.extend((0..p.len()).map(|i| match (conducting[i], carrier) {
+            (false, _) => 0.0,
+            (true, Carrier::Electrons) => p.e_electron[i] / specific[i],
+            (true, Carrier::Ions) => (p.e[i] - p.e_electron[i]) / specific[i],
+            (true, Carrier::Gas) => p.e[i] / specific[i],
+        }));
+        capacity.clear();
+        capacity.extend((0..p.len()).map(|i| p.mass[i] * specific[i]));
     }
 
     /// The two-temperature plasma's ions, if it has two temperatures.
@@ -1079,8 +1167,11 @@ impl Simulation {
     /// ([`crate::physics::thermoelectric`]).
     fn electron_terms(&mut self, dt: f64) {
         let Some(mhd) = &self.mhd else { return };
-        let (battery, thermo) = (mhd.battery, mhd.thermoelectric);
-        let Some(plasma) = self.two_temperature_plasma().filter(|_| battery || thermo) else { return };
+        let (battery, thermo, hall) = (mhd.battery, mhd.thermoelectric, mhd.hall);
+        if !(battery || thermo || hall) {
+            return;
+        }
+        let (plasma, split) = (mhd.ions(), self.two_temperature_plasma());
         let (p, w, mats) = (&self.particles, &mut self.work, &self.materials);
         // The stencils of the end's neighbours (the step's were of its predictor).
         w.stencils.build(&w.list, &w.points.x, &w.points.y);
@@ -1088,7 +1179,7 @@ impl Simulation {
         let source = |k: usize| if k < pts.n_real { k } else { pts.images[k - pts.n_real].source as usize };
         // n_e and T_e at every point: an image takes its source's.
         let electrons = |i: usize| {
-            let te = electron_and_ion_temperatures(&mats[p.material[i] as usize], p, i, Some(&plasma)).0;
+            let te = electron_and_ion_temperatures(&mats[p.material[i] as usize], p, i, split.as_ref()).0;
             (plasma.with_charge(p.charge[i]).electron_density(p.rho[i]), te)
         };
         let gas = &w.gas;
@@ -1097,9 +1188,20 @@ impl Simulation {
         if battery {
             self.battery(dt);
         }
-        if thermo {
+        if let Some(plasma) = split.filter(|_| thermo) {
             self.thermoelectric(dt, &plasma);
         }
+        if hall {
+            self.hall(dt);
+        }
+    }
+
+    /// The Hall term over the step ([`crate::physics::hall`]).
+    fn hall(&mut self, dt: f64) {
+        let (p, w) = (&mut self.particles, &mut self.work);
+        let step = hall::Step { at: end_of_step!(w, self.geometry.is_axisymmetric()), ne: &w.electron_ne, dt };
+        self.hall_substeps = w.hall.step(&step, &mut p.flux);
+        self.from_cells(false);
     }
 
     /// The Biermann battery (spec §5: the `−∇p_e/(e n_e)` of Ohm's law), explicit over
@@ -1152,17 +1254,12 @@ impl Simulation {
         w.electron_gain.clear();
         w.electron_gain.resize(p.len(), 0.0);
         let step = thermoelectric::Step {
-            points: &w.points,
-            cells: &w.cells,
-            list: &w.list,
-            stencils: &w.stencils,
-            taking_part: gas,
+            at: end_of_step!(w, self.geometry.is_axisymmetric()),
             ne: &w.electron_ne,
             te: &w.electron_te,
             charge: &p.charge,
             field: &p.bphi,
             capacity: &w.electron_capacity,
-            axisymmetric: self.geometry.is_axisymmetric(),
             dt,
         };
         let report = w.thermoelectric.step(&step, &mut p.flux, &mut w.electron_gain);
@@ -1276,6 +1373,20 @@ enum Carrier {
     Ions,
     /// The whole gas's, with one temperature.
     Gas,
+}
+
+/// Each carrying particle's energy from its temperature `before` to `after` (K), with
+/// the carrier's specific heat `specific` (J/(kg K)).
+fn give_heat(p: &mut Particles, carrier: Carrier, specific: &[f64], before: &[f64], after: &[f64]) {
+    for i in 0..p.len() {
+        if specific[i] > 0.0 {
+            let de = specific[i] * (after[i] - before[i]);
+            p.e[i] += de;
+            if carrier == Carrier::Electrons {
+                p.e_electron[i] += de;
+            }
+        }
+    }
 }
 
 /// `(T_e, T_i)` (K) of particle i of material `mat`: split by its electrons' share of

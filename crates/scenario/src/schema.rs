@@ -349,6 +349,13 @@ pub fn describe(keys: &[&str]) -> Option<&'static str> {
         (Some("mhd"), "wall_temperature") => {
             "the walls' temperature in K for heat conduction (the electrodes at T0), a number > 0"
         }
+        (Some("mhd"), "hall") => "whether the Hall term j×B/(e n_e) moves the field, true or false (needs plasma)",
+        (Some("mhd"), "radiation") => {
+            "radiation transport: { type = \"free_free\" } (needs plasma) or { type = \"constant\", rosseland_length (m), planck_length (m) }"
+        }
+        (Some("radiation"), "type") => "\"free_free\" or \"constant\"",
+        (Some("radiation"), "rosseland_length") => "the Rosseland mean free path in m, a number > 0",
+        (Some("radiation"), "planck_length") => "the Planck mean free path in m, a number > 0",
         (Some("ionisation"), "element") => "a built-in element: \"neon\"",
         (Some("ionisation"), "potentials") => "the ionisation potentials in eV, neutral atom first, each > 0",
         (Some("resistivity"), "type") => "\"constant\" or \"spitzer\"",

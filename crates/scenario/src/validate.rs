@@ -325,6 +325,7 @@ impl Check<'_> {
             ("conduction", mhd.conduction.as_ref().map(|c| c.validate())),
             ("ionisation", mhd.ionisation.as_ref().map(|c| c.validate())),
             ("ion_conduction", mhd.ion_conduction.as_ref().map(|c| c.validate())),
+            ("radiation", mhd.radiation.as_ref().map(|c| c.validate())),
         ];
         for (key, result) in parts {
             if let Some(Err(m)) = result {
@@ -345,6 +346,7 @@ impl Check<'_> {
                 "nuclear charge",
                 "battery needs",
                 "thermoelectric needs",
+                "Hall term needs",
                 "ion_conduction needs",
             ]
             .iter()

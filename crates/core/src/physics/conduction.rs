@@ -12,7 +12,7 @@
 //! (`A_f` the face's area, `2π r l` in RZ). The couplings are symmetric, so the heat
 //! one particle loses another gains: the energy is conserved to the solver's tolerance.
 //! No heat crosses a free surface, the axis or into a solid (the seed's radiative loss
-//! at the surface is not in yet). A wall either passes none, or is held at a
+//! at the surface is [`super::radiation`]'s). A wall either passes none, or is held at a
 //! temperature `T_w` (the seed's electrodes at T0, spec §5 (84)–(91)): across the half
 //! distance to the particle's mirror image,
 //!

@@ -7,9 +7,11 @@
 pub mod conduction;
 pub mod continuum;
 pub mod exterior;
+pub mod hall;
 pub mod implicit;
 pub mod induction;
 pub mod pair_flux;
 pub mod points;
+pub mod radiation;
 pub mod stress;
 pub mod thermoelectric;

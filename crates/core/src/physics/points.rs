@@ -7,6 +7,19 @@ use crate::material::Material;
 use crate::particles::Particles;
 use rayon::prelude::*;
 
+/// What an explicit field term on the cloud at a step's end reads
+/// ([`super::thermoelectric`], [`super::hall`]).
+pub struct EndOfStep<'a> {
+    pub points: &'a Points,
+    pub cells: &'a crate::cells::Cells,
+    pub list: &'a crate::neighbours::NeighbourList,
+    /// The least-squares stencils of the end's neighbours.
+    pub stencils: &'a crate::stencil::Stencils,
+    /// Which particles take part (the plasma).
+    pub taking_part: &'a [bool],
+    pub axisymmetric: bool,
+}
+
 #[derive(Clone, Debug, Default)]
 pub struct Points {
     pub n_real: usize,

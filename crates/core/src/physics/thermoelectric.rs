@@ -43,14 +43,12 @@
 //! particle that takes no part.
 
 use super::implicit::{across, Across};
-use super::points::Points;
+use super::points::EndOfStep;
 use crate::braginskii::Electrons;
-use crate::cells::{Cells, Face};
+use crate::cells::Face;
 use crate::conductivity::electron_hall_parameter;
 use crate::mhd::MU0;
-use crate::neighbours::NeighbourList;
 use crate::resistivity::{BOLTZMANN, ELECTRON_MASS, ELEMENTARY_CHARGE};
-use crate::stencil::Stencils;
 use rayon::prelude::*;
 use std::f64::consts::PI;
 
@@ -59,13 +57,7 @@ const COURANT: f64 = 0.5;
 
 /// The step's inputs.
 pub struct Step<'a> {
-    pub points: &'a Points,
-    pub cells: &'a Cells,
-    pub list: &'a NeighbourList,
-    /// The least-squares stencils of the end's neighbours.
-    pub stencils: &'a Stencils,
-    /// Which particles take part (the plasma).
-    pub taking_part: &'a [bool],
+    pub at: EndOfStep<'a>,
     /// Electron density (m⁻³) and temperature (K) at every point.
     pub ne: &'a [f64],
     pub te: &'a [f64],
@@ -74,7 +66,6 @@ pub struct Step<'a> {
     pub field: &'a [f64],
     /// Each particle's electrons' heat capacity (J/K; J/(K m) planar).
     pub capacity: &'a [f64],
-    pub axisymmetric: bool,
     pub dt: f64,
 }
 
@@ -124,15 +115,15 @@ impl Thermoelectric {
     /// One step: updates `flux` (T m²) and adds the electrons' gain (J; J/m planar) of
     /// each particle to `heat`.
     pub fn step(&mut self, s: &Step, flux: &mut [f64], heat: &mut [f64]) -> Report {
-        let pts = s.points;
+        let pts = s.at.points;
         let n = pts.n_real;
-        let rz = s.axisymmetric;
+        let rz = s.at.axisymmetric;
         // t = φ̂ × n: φ̂ is −ẑ of the (r, z) plane.
         let sigma = if rz { -1.0 } else { 1.0 };
         let kappa = if rz { 2.0 * PI } else { 1.0 };
         const K_E: f64 = BOLTZMANN / ELEMENTARY_CHARGE;
         let source_of = |k: usize| if k < n { k } else { pts.images[k - n].source as usize };
-        let radius = |i: usize| if rz { s.cells.volume[i] / (2.0 * PI * s.cells.area[i]) } else { 1.0 };
+        let radius = |i: usize| if rz { s.at.cells.volume[i] / (2.0 * PI * s.at.cells.area[i]) } else { 1.0 };
         let Thermoelectric {
             beta,
             psi,
@@ -149,12 +140,12 @@ impl Thermoelectric {
             dheat,
         } = self;
         mass.clear();
-        mass.extend((0..n).map(|i| s.cells.area[i] / radius(i)));
+        mass.extend((0..n).map(|i| s.at.cells.area[i] / radius(i)));
         // Each particle's coefficients once; then β⊥, ψ and `g B` at every point (an
         // image takes its source's: all even across a mirror), and their gradients.
         co.clear();
         co.par_extend((0..n).into_par_iter().map(|i| {
-            if !s.taking_part[i] || s.ne[i] <= 0.0 {
+            if !s.at.taking_part[i] || s.ne[i] <= 0.0 {
                 return Coefficients::default();
             }
             let (tau, x) = electron_hall_parameter(s.ne[i], s.te[i].max(1.0), s.charge[i], s.field[i]);
@@ -176,16 +167,16 @@ impl Thermoelectric {
         at_points(carried, &|i| co[i].nernst * s.field[i]);
         co.par_iter_mut().enumerate().for_each(|(i, c)| {
             if c.nernst > 0.0 {
-                (c.bx, c.by) = s.stencils.gradient(s.list, i, beta);
-                (c.gx, c.gy) = s.stencils.gradient(s.list, i, carried);
+                (c.bx, c.by) = s.at.stencils.gradient(s.at.list, i, beta);
+                (c.gx, c.gy) = s.at.stencils.gradient(s.at.list, i, carried);
             }
         });
         temperature.clear();
-        temperature.extend((0..n).map(|i| if s.taking_part[i] { s.te[i] } else { 0.0 }));
+        temperature.extend((0..n).map(|i| if s.at.taking_part[i] { s.te[i] } else { 0.0 }));
         // Each face of i to a particle j taking part: (j, its point, the face, d).
         let faces = |i: usize| {
             let (xi, yi) = (pts.x[i], pts.y[i]);
-            s.cells.faces_of(i).iter().filter_map(move |f| match across(pts, f.neighbour, rz, s.taking_part) {
+            s.at.cells.faces_of(i).iter().filter_map(move |f| match across(pts, f.neighbour, rz, s.at.taking_part) {
                 Across::Particle { source, point } => {
                     let d = (pts.x[point] - xi).hypot(pts.y[point] - yi);
                     Some((source, point, f, d))
@@ -198,7 +189,7 @@ impl Thermoelectric {
         // start, held between the pair's values (second order where it is smooth).
         let moved = |flux: &[f64], i: usize, j: usize, point: usize, f: &Face, d: f64| {
             let drop = s.te[i] - s.te[point];
-            let q = |k: usize| co[k].nernst * flux[k] / s.cells.area[k];
+            let q = |k: usize| co[k].nernst * flux[k] / s.at.cells.area[k];
             let (up, at, down) = if drop > 0.0 { (i, i, j) } else { (j, point, i) };
             let slope = co[up].gx * (f.mx - pts.x[at]) + co[up].gy * (f.my - pts.y[at]);
             let (lo, hi) = (q(up).min(q(down)), q(up).max(q(down)));
@@ -216,7 +207,7 @@ impl Thermoelectric {
         let fastest = (0..n)
             .into_par_iter()
             .map(|i| {
-                if !s.taking_part[i] {
+                if !s.at.taking_part[i] {
                     return 0.0;
                 }
                 let (mut field_out, mut heat_out) = (0.0, 0.0);
@@ -227,7 +218,7 @@ impl Thermoelectric {
                     }
                     heat_out += heat_rate(i, j, point, f, d).max(0.0);
                 }
-                let field = field_out / s.cells.area[i];
+                let field = field_out / s.at.cells.area[i];
                 let heat = if s.capacity[i] > 0.0 { heat_out / s.capacity[i] } else { 0.0 };
                 field.max(heat)
             })
@@ -236,13 +227,13 @@ impl Thermoelectric {
         let h = s.dt / substeps as f64;
         // Heun's two stages in each sub-step (convex in Euler's: positive as they are).
         let flux_rate = |fl: &[f64], i: usize| {
-            if !s.taking_part[i] {
+            if !s.at.taking_part[i] {
                 return 0.0;
             }
             -faces(i).map(|(j, point, f, d)| moved(fl, i, j, point, f, d)).sum::<f64>()
         };
         let heat_flow = |t: &[f64], i: usize| {
-            if !s.taking_part[i] {
+            if !s.at.taking_part[i] {
                 return 0.0;
             }
             -faces(i)
@@ -270,7 +261,7 @@ impl Thermoelectric {
             // The electrons' share of the field's work on each face.
             let (fl, psi_mean) = (&*flux, &*mean_psi);
             dheat.par_iter_mut().enumerate().for_each(|(i, gain)| {
-                if !s.taking_part[i] {
+                if !s.at.taking_part[i] {
                     return;
                 }
                 for (j, point, f, d) in faces(i) {
