@@ -1634,3 +1634,81 @@ pub fn hall_drift(per_radius: usize) -> Result<HallResult> {
         energy_change: (with.totals().energy() - without.totals().energy() - e0) / magnetic0,
     })
 }
+
+#[derive(Clone, Debug)]
+pub struct ShearDecayResult {
+    pub per_length: usize,
+    pub steps: u64,
+    /// The mode's amplitude with the viscosity over that without it, and the exact
+    /// `exp(−ν k² t)`.
+    pub ratio: f64,
+    pub exact: f64,
+    /// Change of the total energy over the kinetic energy the viscosity took.
+    pub energy_change: f64,
+}
+
+/// `J0(x)`, the Bessel function of the first kind, by its power series (|x| < 5).
+fn bessel_j0(x: f64) -> f64 {
+    let q = -0.25 * x * x;
+    let (mut term, mut sum) = (1.0, 1.0);
+    for k in 1..60 {
+        term *= q / (k * k) as f64;
+        sum += term;
+    }
+    sum
+}
+
+/// The ions' viscosity damping a shear: with a constant μ = 1 Pa s in a gas at rest
+/// (ρ = 1 kg/m³, 10⁵ Pa, γ = 1.4), a velocity along the layers decays as
+/// `exp(−ν k² t)`, ν = μ/ρ, to e^(−½) in 100 steps. Planar: `v_y = V sin(kx)` in a box of
+/// 1 cm periodic both ways, k = 2π/L; RZ (`axisymmetric`): `v_z = V J0(kr)` in a column of
+/// R = 1 cm inside a wall, `kR = 3.8317` (the wall passes no stress: J0'(kR) = 0),
+/// periodic over 1 cm in z. V = 1 m/s (Mach 0.003). The amplitude is the velocity's
+/// projection on the mode; the hydrodynamics' own damping is taken out with the run
+/// without the viscosity.
+pub fn shear_decay(per_length: usize, axisymmetric: bool) -> Result<ShearDecayResult> {
+    let (l, rho, mu, speed) = (0.01f64, 1.0f64, 1.0f64, 1.0f64);
+    let k = if axisymmetric { 3.831_705_970_207_512 / l } else { 2.0 * PI / l };
+    let end = 0.5 * rho / (mu * k * k);
+    let s = l / per_length as f64;
+    let profile = |x: f64| if axisymmetric { bessel_j0(k * x) } else { (k * x).sin() };
+    let run = |viscous: bool| -> Result<(Simulation, f64, f64)> {
+        let head = if axisymmetric {
+            head("shear_decay", "axisymmetric", end, (0.0, l, l), &["axis", "wall"], "periodic")
+        } else {
+            box_head("shear_decay", end, 0.0, l, l)
+        };
+        let mhd =
+            if viscous { format!("ion_viscosity = {{ type = \"constant\", value = {mu} }}") } else { String::new() };
+        let text = head + &gas_body(&mhd, "gas", 1.4, "", [l, l], s, &format!("density = {rho}, pressure = 1e5"));
+        let mut sim = build(&text, "shear_decay.toml")?;
+        for i in 0..sim.particles.len() {
+            sim.particles.vy[i] = speed * profile(sim.particles.x[i]);
+        }
+        let start = sim.totals();
+        for step in 1..=100 {
+            run_steps(&mut sim, step as f64 * end / 100.0).map_err(|e| anyhow!("shear decay: {e}"))?;
+        }
+        Ok((sim, start.energy(), start.kinetic))
+    };
+    let amplitude = |sim: &Simulation| {
+        let p = &sim.particles;
+        let (mut num, mut den) = (0.0, 0.0);
+        for i in 0..p.len() {
+            let (v, f) = (p.mass[i] / p.rho[i], profile(p.x[i]));
+            num += v * p.vy[i] * f;
+            den += v * f * f;
+        }
+        num / den
+    };
+    let (with, energy0, kinetic0) = run(true)?;
+    let (without, _, _) = run(false)?;
+    let end_totals = with.totals();
+    Ok(ShearDecayResult {
+        per_length,
+        steps: with.step,
+        ratio: amplitude(&with) / amplitude(&without),
+        exact: (-mu / rho * k * k * end).exp(),
+        energy_change: (end_totals.energy() - energy0) / (kinetic0 - end_totals.kinetic),
+    })
+}

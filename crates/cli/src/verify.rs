@@ -1179,6 +1179,29 @@ fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
         writeln!(md, "| {n} | {:.2} % | {:.4} | {:.1e} |", 100.0 * r.l1, r.front_ratio, r.energy_change)?;
     }
     writeln!(md, "\nTarget at 30 across: {}\n", pass(ok))?;
+    writeln!(md, "## The Hall drift (RZ column R = 1 cm inside a wall, periodic over 1 cm, n_e = 10²⁴ m⁻³, B = (r/R)(1 + ½ sin kz) T; 10 ns)\n\nExact for a uniform density: ∂B/∂t = (1/(e n_e μ0 r)) ∂(B²)/∂z. Measured: each particle's field less the run's without the term, over the time; L1 over r < 0.7 R. Energy: the balance's change less that run's, over the field's energy. Target: within 2 % at 40 across (the test suite's bound).\n\n| particles across R | sub-steps | L1 of ∂B/∂t | energy change |\n|---:|---:|---:|---:|")?;
+    let mut ok = true;
+    for n in [10, 20, 40] {
+        let r = crate::pinch::hall_drift(n)?;
+        if n == 40 {
+            ok &= r.l1 < 0.02;
+        }
+        writeln!(md, "| {n} | {} | {:.2} % | {:.1e} |", r.substeps, 100.0 * r.l1, r.energy_change)?;
+    }
+    writeln!(md, "\nTarget at 40 across: {}\n", pass(ok))?;
+    writeln!(md, "## The ions' viscosity damping a shear (μ = 1 Pa s, ρ = 1 kg/m³; to e^(−½) in 100 steps)\n\nPlanar v_y = V sin(kx), periodic; RZ v_z = V J0(kr) inside a wall at kR = 3.8317. Exact: the amplitude exp(−ν k² t). Measured: the projection on the mode over that of the run without the viscosity. Target: within 1 % at 20 across (the test suite's bound).\n\n| geometry | particles across | amplitude / exact − 1 | energy change |\n|---|---:|---:|---:|")?;
+    let mut ok = true;
+    for rz in [false, true] {
+        for n in [10, 20, 40] {
+            let r = crate::pinch::shear_decay(n, rz)?;
+            if n == 20 {
+                ok &= (r.ratio / r.exact - 1.0).abs() < 0.01;
+            }
+            let name = if rz { "RZ" } else { "planar" };
+            writeln!(md, "| {name} | {n} | {:+.2} % | {:.1e} |", 100.0 * (r.ratio / r.exact - 1.0), r.energy_change)?;
+        }
+    }
+    writeln!(md, "\nTarget at 20 across: {}\n", pass(ok))?;
     writeln!(md, "## Two-temperature relaxation (neon, ρ = 0.1 kg/m³, Z = 8, T_e = 100 eV and T_i = 10 eV at the start, at rest; 3 ns)\n\nAgainst the exchange ODE by RK4 in 10⁵ steps. Stiffness: the largest (1 + Z) ν Δt of the steps. Target: within 0.5 % (the test suite's bound).\n\n| spacing, µm | steps | (1 + Z) ν Δt | worst |T/T_ode − 1| | T_e, T_i at 3 ns, eV | energy change |\n|---:|---:|---:|---:|---:|---:|")?;
     let mut ok = true;
     for spacing in [25e-6, 50e-6, 200e-6] {

@@ -281,6 +281,35 @@ fn the_thermoelectric_terms_give_the_same_bits_on_one_and_two_threads() {
     assert_eq!(go(1), go(2));
 }
 
+/// The Hall term, the radiation and the ions' viscosity give the same bits on one
+/// thread and on two.
+#[test]
+fn the_hall_term_radiation_and_viscosity_give_the_same_bits_on_one_and_two_threads() {
+    let go = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
+        pool.install(|| {
+            let h = pinch::hall_drift(10).unwrap_or_else(|e| panic!("{e}"));
+            let r = pinch::heat_wave(30).unwrap_or_else(|e| panic!("{e}"));
+            let v = pinch::shear_decay(10, true).unwrap_or_else(|e| panic!("{e}"));
+            (h.l1.to_bits(), r.l1.to_bits(), r.energy_change.to_bits(), v.ratio.to_bits(), v.energy_change.to_bits())
+        })
+    };
+    assert_eq!(go(1), go(2));
+}
+
+/// The ions' viscosity damps a shear as `exp(−ν k² t)`: planar `v_y = V sin(kx)` within
+/// 1 % at 20 across (measured +0.53 %; +1.76 % at 10, +0.23 % at 40), and in RZ an
+/// axial `v_z = V J0(kr)` within 1 % (measured +0.28 %; +0.73 % at 10, +0.16 % at 40);
+/// the kinetic energy it takes is the heat it gives (to the solver's tolerance).
+#[test]
+fn the_ions_viscosity_damps_a_shear_at_its_exact_rate() {
+    for rz in [false, true] {
+        let r = pinch::shear_decay(20, rz).unwrap_or_else(|e| panic!("{e}"));
+        assert!((r.ratio / r.exact - 1.0).abs() < 0.01, "rz {rz}: decay {} against {}", r.ratio, r.exact);
+        assert!(r.energy_change.abs() < 1e-6, "rz {rz}: energy changed by {:e} of the heat", r.energy_change);
+    }
+}
+
 /// Through a shock tube the electrons' share of compression is adiabatic, whatever
 /// the shock does to the ions: with the exchange made negligible (Sod's tube in units
 /// where the gas is hot, 2.5 × 10⁶ K, its ions heavy, 10⁻¹⁵ kg, and few), every particle

@@ -16,6 +16,7 @@ pub mod eos;
 pub mod fragments;
 pub mod geometry;
 pub mod gravity;
+pub mod ion_viscosity;
 pub mod ionisation;
 pub mod material;
 pub mod mhd;

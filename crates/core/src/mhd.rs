@@ -43,6 +43,7 @@
 //! surface then holds the drive's `ψ = r B = μ0 I/(2π)` (the field itself planar).
 
 use crate::conductivity::Conductivity;
+use crate::ion_viscosity::IonViscosity;
 use crate::ionisation::Ionisation;
 use crate::opacity::Opacity;
 use crate::resistivity::{Plasma, Resistivity};
@@ -214,6 +215,9 @@ pub struct Mhd {
     /// leaves through the free surface.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub radiation: Option<Opacity>,
+    /// The ions' viscosity ([`crate::physics::viscosity`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ion_viscosity: Option<IonViscosity>,
 }
 
 impl Mhd {
@@ -241,6 +245,7 @@ impl Mhd {
         }
         self.ion_conduction.as_ref().map_or(Ok(()), Conductivity::validate)?;
         self.radiation.as_ref().map_or(Ok(()), Opacity::validate)?;
+        self.ion_viscosity.as_ref().map_or(Ok(()), IonViscosity::validate)?;
         if self.ion_conduction.is_some() && !self.two_temperature {
             return Err("ion_conduction needs the ions' own temperature: set two_temperature = true".into());
         }
@@ -279,6 +284,11 @@ impl Mhd {
                     "the Hall term needs the plasma's ions for n_e: add plasma = { ion_mass (kg), charge }".into()
                 );
             }
+            if self.ion_viscosity.as_ref().is_some_and(IonViscosity::needs_plasma) {
+                return Err(
+                    "a Braginskii ion viscosity needs the plasma's ions: add plasma = { ion_mass (kg), charge }".into(),
+                );
+            }
             if self.radiation.as_ref().is_some_and(Opacity::needs_plasma) {
                 return Err(
                     "a free-free opacity needs the plasma's ions: add plasma = { ion_mass (kg), charge }".into()
@@ -307,6 +317,7 @@ impl Mhd {
             || self.conduction.is_some()
             || self.ion_conduction.is_some()
             || self.radiation.is_some()
+            || self.ion_viscosity.as_ref().is_some_and(IonViscosity::needs_plasma)
             || self.resistivity.as_ref().is_some_and(Resistivity::needs_plasma)
     }
 

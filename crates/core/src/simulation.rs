@@ -37,6 +37,7 @@ use crate::physics::pair_flux::Viscosity;
 use crate::physics::points::Points;
 use crate::physics::radiation::{self, Radiation};
 use crate::physics::thermoelectric::{self, Thermoelectric};
+use crate::physics::viscosity::{self, ViscousStep};
 use crate::resistivity::{Plasma, BOLTZMANN, ELEMENTARY_CHARGE};
 use crate::stencil::Stencils;
 use crate::strength::{plasticity, LocalState};
@@ -331,6 +332,9 @@ struct Workspace {
     capacity: Vec<f64>,
     /// The carrier's specific heat (J/(kg K)) of each particle, 0 where it has none.
     specific: Vec<f64>,
+    /// The ions' viscosity: its solver, and each particle's viscosity (Pa s).
+    viscosity: ViscousStep,
+    mu: Vec<f64>,
     /// Radiation transport: its solver, each particle's radiation energy density
     /// (J/m³), and its Rosseland and Planck lengths (m).
     radiation: Radiation,
@@ -380,6 +384,8 @@ pub struct Simulation {
     pub thermoelectric_substeps: usize,
     /// The sub-steps the Hall term took in the last step.
     pub hall_substeps: usize,
+    /// The radiation solve's iterations in the last step.
+    pub radiation_iterations: usize,
     /// Wall time per phase (not part of the state: a restart starts it from zero).
     pub times: PhaseTimes,
     work: Workspace,
@@ -413,6 +419,7 @@ impl Simulation {
             degenerate_stencils: 0,
             thermoelectric_substeps: 0,
             hall_substeps: 0,
+            radiation_iterations: 0,
             times: PhaseTimes::default(),
             work: Workspace::default(),
         };
@@ -478,6 +485,7 @@ impl Simulation {
             degenerate_stencils: 0,
             thermoelectric_substeps: 0,
             hall_substeps: 0,
+            radiation_iterations: 0,
             times: PhaseTimes::default(),
             work: Workspace::default(),
         };
@@ -825,6 +833,7 @@ impl Simulation {
         let start = Instant::now();
         self.compress_electrons();
         self.diffuse_field(dt, self.time + dt)?;
+        self.viscous(dt)?;
         self.conduct_heat(dt)?;
         self.radiate(dt)?;
         // Strang: the exchange between two halves of the ionisation.
@@ -914,6 +923,45 @@ impl Simulation {
             (&mut p.e_electron, &w.heat, &p.mass).into_par_iter().for_each(|(e, q, m)| *e += q / m);
         }
         self.from_cells(false);
+        Ok(())
+    }
+
+    /// The ions' viscosity over the step on the cells at its end
+    /// ([`crate::physics::viscosity`], backward Euler): the kinetic energy it takes is
+    /// the ions' heat.
+    fn viscous(&mut self, dt: f64) -> Result<(), SimError> {
+        let Some(mhd) = &self.mhd else { return Ok(()) };
+        let Some(model) = mhd.ion_viscosity.clone() else { return Ok(()) };
+        let (plasma, split) = (mhd.ions(), self.two_temperature_plasma());
+        let (p, w, mats) = (&mut self.particles, &mut self.work, &self.materials);
+        let gas = &w.gas;
+        w.mu.clear();
+        w.mu.extend((0..p.len()).map(|i| {
+            if !gas[i] {
+                return 0.0;
+            }
+            let (_, ti) = electron_and_ion_temperatures(&mats[p.material[i] as usize], p, i, split.as_ref());
+            model.at(p.rho[i], ti, p.bphi[i], &plasma.with_charge(p.charge[i]))
+        }));
+        w.heat.clear();
+        w.heat.resize(p.len(), 0.0);
+        let step = viscosity::Step {
+            points: &w.points,
+            cells: &w.cells,
+            viscous: gas,
+            mu: &w.mu,
+            mass: &p.mass,
+            axisymmetric: self.geometry.is_axisymmetric(),
+            dt,
+        };
+        w.viscosity.step(&step, &mut p.vx, &mut p.vy, &mut w.heat).map_err(|e| SimError::Solver {
+            step: self.step,
+            time: self.time + dt,
+            what: "the ions' viscosity",
+            iterations: e.iterations,
+            residual: e.residual,
+        })?;
+        (&mut p.e, &w.heat, &p.mass).into_par_iter().for_each(|(e, q, m)| *e += q / m);
         Ok(())
     }
 
@@ -1020,6 +1068,7 @@ impl Simulation {
             iterations: e.iterations,
             residual: e.residual,
         })?;
+        self.radiation_iterations = report.iterations;
         let p = &mut self.particles;
         for i in 0..p.len() {
             if w.conducting[i] {

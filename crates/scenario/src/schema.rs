@@ -349,6 +349,11 @@ pub fn describe(keys: &[&str]) -> Option<&'static str> {
         (Some("mhd"), "wall_temperature") => {
             "the walls' temperature in K for heat conduction (the electrodes at T0), a number > 0"
         }
+        (Some("mhd"), "ion_viscosity") => {
+            "the ions' viscosity: { type = \"constant\", value (Pa s) } or { type = \"braginskii\" } (needs plasma)"
+        }
+        (Some("ion_viscosity"), "type") => "\"constant\" or \"braginskii\"",
+        (Some("ion_viscosity"), "value") => "the viscosity in Pa s, a number >= 0",
         (Some("mhd"), "hall") => "whether the Hall term j×B/(e n_e) moves the field, true or false (needs plasma)",
         (Some("mhd"), "radiation") => {
             "radiation transport: { type = \"free_free\" } (needs plasma) or { type = \"constant\", rosseland_length (m), planck_length (m) }"

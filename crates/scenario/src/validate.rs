@@ -326,6 +326,7 @@ impl Check<'_> {
             ("ionisation", mhd.ionisation.as_ref().map(|c| c.validate())),
             ("ion_conduction", mhd.ion_conduction.as_ref().map(|c| c.validate())),
             ("radiation", mhd.radiation.as_ref().map(|c| c.validate())),
+            ("ion_viscosity", mhd.ion_viscosity.as_ref().map(|c| c.validate())),
         ];
         for (key, result) in parts {
             if let Some(Err(m)) = result {

@@ -15,3 +15,4 @@ pub mod points;
 pub mod radiation;
 pub mod stress;
 pub mod thermoelectric;
+pub mod viscosity;

@@ -78,6 +78,8 @@ pub struct Report<'a> {
     pub temperature: &'a [f64],
     /// The energy (J; J/m planar) that left through the free surface.
     pub lost: f64,
+    /// The conjugate gradients' iterations.
+    pub iterations: usize,
 }
 
 /// `D` (m²/s) of a face whose sides hold `u` and `v` (J/m³) a distance `d` apart, with
@@ -134,7 +136,7 @@ impl Radiation {
                 }
             }
         });
-        system.solve(s.energy)?;
+        let iterations = system.solve(s.energy)?;
         let u = system.solution();
         temperature.clear();
         temperature.extend((0..n).map(|i| {
@@ -147,7 +149,7 @@ impl Radiation {
         lost.clear();
         lost.extend((0..n).map(|i| sf[i] * u[i]));
         let lost = ordered_sum(lost, &mut system.partials);
-        Ok(Report { energy: system.solution(), temperature, lost })
+        Ok(Report { energy: system.solution(), temperature, lost, iterations })
     }
 }
 
