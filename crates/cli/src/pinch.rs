@@ -1561,9 +1561,10 @@ pub fn heat_wave(per_length: usize) -> Result<HeatWaveResult> {
 
 #[derive(Clone, Debug)]
 pub struct HallResult {
-    pub per_radius: usize,
+    /// Particles across R (or L).
+    pub per_length: usize,
     pub substeps: usize,
-    /// `Σ V |∂B/∂t − exact| / Σ V |exact|` over r < 0.7 R.
+    /// `Σ V |∂B/∂t − exact| / Σ V |exact|` over the middle (r < 0.7 R; 0.2 L < x < 0.8 L).
     pub l1: f64,
     /// The exact rate's largest |∂B/∂t| / B0 there (1/s).
     pub peak: f64,
@@ -1627,7 +1628,7 @@ pub fn hall_drift(per_radius: usize) -> Result<HallResult> {
         }
     }
     Ok(HallResult {
-        per_radius,
+        per_length: per_radius,
         substeps,
         l1: num / den,
         peak,
@@ -1710,5 +1711,73 @@ pub fn shear_decay(per_length: usize, axisymmetric: bool) -> Result<ShearDecayRe
         ratio: amplitude(&with) / amplitude(&without),
         exact: (-mu / rho * k * k * end).exp(),
         energy_change: (end_totals.energy() - energy0) / (kinetic0 - end_totals.kinetic),
+    })
+}
+
+/// The Hall term across a density gradient: a planar box (walls at x = 0 and L = 1 cm,
+/// periodic in y), n_e = 10²⁴ (1 + x/L) m⁻³, Z = 1, cold, `B_z = B0 (1 + ½ sin(2πy/L))`,
+/// B0 = 1 T, for 10 ns (the term changes the field by 0.2 %; the plasma moves 0.4 µm).
+/// Exact:
+/// `∂B/∂t = [∇(1/(e n_e)) × ∇(B²/(2μ0))]_z = −B ∂B/∂y/(e μ0 n0 L (1 + x/L)²)`. Measured
+/// as [`hall_drift`]'s, over 0.2 L < x < 0.8 L.
+pub fn hall_gradient(per_length: usize) -> Result<HallResult> {
+    use hefp_core::resistivity::ELEMENTARY_CHARGE;
+    let (l, n0, b0, end, mi) = (0.01f64, 1e24f64, 1.0f64, 1e-8f64, 3.35e-26f64);
+    let k = 2.0 * PI / l;
+    let s = l / per_length as f64;
+    let field = |_: f64, y: f64| b0 * (1.0 + 0.5 * (k * y).sin());
+    let build_box = |on: bool| -> Result<Simulation> {
+        let text = head("hall_gradient", "planar", end, (0.0, l, l), &["wall", "wall"], "periodic")
+            + &gas_body(
+                &format!("plasma = {{ ion_mass = {mi}, charge = 1.0 }}\nhall = {on}"),
+                "plasma",
+                5.0 / 3.0,
+                "",
+                [l, l],
+                s,
+                &format!("density = {}, pressure = 1.0, field = 1.0", n0 * mi),
+            );
+        let mut sim = build(&text, "hall_gradient.toml")?;
+        let p = &mut sim.particles;
+        for i in 0..p.len() {
+            let f = 1.0 + p.x[i] / l;
+            p.mass[i] *= f;
+            p.rho[i] *= f;
+        }
+        scale_field(&mut sim, field);
+        Ok(sim)
+    };
+    let (mut with, mut without) = (build_box(true)?, build_box(false)?);
+    let e0 = with.totals().energy() - without.totals().energy();
+    let magnetic0 = with.totals().magnetic;
+    let mut substeps = 0;
+    while with.time < end {
+        with.step(end).map_err(|e| anyhow!("Hall gradient: {e}"))?;
+        substeps = substeps.max(with.hall_substeps);
+    }
+    run_steps(&mut without, end).map_err(|e| anyhow!("Hall gradient, without: {e}"))?;
+    let exact = |x: f64, y: f64| {
+        let db_dy = b0 * 0.5 * k * (k * y).cos();
+        -field(x, y) * db_dy / (ELEMENTARY_CHARGE * MU0 * n0 * l * (1.0 + x / l).powi(2))
+    };
+    let reference: std::collections::HashMap<u64, f64> =
+        (0..without.particles.len()).map(|i| (without.particles.id[i], without.particles.bphi[i])).collect();
+    let p = &with.particles;
+    let (mut num, mut den, mut peak) = (0.0, 0.0, 0.0f64);
+    for i in 0..p.len() {
+        if p.x[i] > 0.2 * l && p.x[i] < 0.8 * l {
+            let volume = p.mass[i] / p.rho[i];
+            let rate = exact(p.x[i], p.y[i]);
+            num += volume * ((p.bphi[i] - reference[&p.id[i]]) / end - rate).abs();
+            den += volume * rate.abs();
+            peak = peak.max(rate.abs() / b0);
+        }
+    }
+    Ok(HallResult {
+        per_length,
+        substeps,
+        l1: num / den,
+        peak,
+        energy_change: (with.totals().energy() - without.totals().energy() - e0) / magnetic0,
     })
 }

@@ -1189,6 +1189,16 @@ fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
         writeln!(md, "| {n} | {} | {:.2} % | {:.1e} |", r.substeps, 100.0 * r.l1, r.energy_change)?;
     }
     writeln!(md, "\nTarget at 40 across: {}\n", pass(ok))?;
+    writeln!(md, "## The Hall term across a density gradient (planar, walls at 0 and L = 1 cm, periodic in y, n_e = 10²⁴ (1 + x/L) m⁻³, B = (1 + ½ sin 2πy/L) T; 10 ns)\n\nExact: ∂B/∂t = [∇(1/(e n_e)) × ∇(B²/2μ0)]_z. L1 over 0.2 L < x < 0.8 L. Target: within 2 % at 40 across (the test suite's bound).\n\n| particles across L | L1 of ∂B/∂t | energy change |\n|---:|---:|---:|")?;
+    let mut ok = true;
+    for n in [10, 20, 40] {
+        let r = crate::pinch::hall_gradient(n)?;
+        if n == 40 {
+            ok &= r.l1 < 0.02;
+        }
+        writeln!(md, "| {n} | {:.2} % | {:.1e} |", 100.0 * r.l1, r.energy_change)?;
+    }
+    writeln!(md, "\nTarget at 40 across: {}\n", pass(ok))?;
     writeln!(md, "## The ions' viscosity damping a shear (μ = 1 Pa s, ρ = 1 kg/m³; to e^(−½) in 100 steps)\n\nPlanar v_y = V sin(kx), periodic; RZ v_z = V J0(kr) inside a wall at kR = 3.8317. Exact: the amplitude exp(−ν k² t). Measured: the projection on the mode over that of the run without the viscosity. Target: within 1 % at 20 across (the test suite's bound).\n\n| geometry | particles across | amplitude / exact − 1 | energy change |\n|---|---:|---:|---:|")?;
     let mut ok = true;
     for rz in [false, true] {

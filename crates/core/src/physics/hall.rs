@@ -15,9 +15,10 @@
 //! (`ψ = r B`, `B` planar; `s = −1` in RZ, where φ̂ is −ẑ of the (r, z) plane, `+1`
 //! planar), `ū_e` the pair's mean from each particle's least-squares `∇ψ`, `B_up` the
 //! upwind particle's (donor cell), in sub-steps that move at most half a cell's flux
-//! out, Heun's stages in each. With B_φ alone it reduces to
-//! `∂B/∂t = (1/(e n_e μ0 r)) ∂(B²)/∂z − (1/e) ∇(1/n_e) × ∇(B²/(2μ0))` (its φ part):
-//! the field drifts along the axis, and across density gradients.
+//! out, Heun's stages in each. In RZ it reduces to
+//! `∂B/∂t = ∂(B²/(e n_e μ0 r))/∂z + [∇(1/(e n_e)) × ∇(B²/(2μ0))]_φ`, planar to the
+//! second term's z component: the field drifts along the axis, and across density
+//! gradients.
 //!
 //! **Energy.** The Hall field does no work (`j·(j×B) = 0`): it moves the field's
 //! energy about (its Poynting flux) and heats nothing, so the particles' internal
