@@ -1399,8 +1399,11 @@ pub struct SurfaceLossResult {
     pub samples: Vec<(f64, f64, f64)>,
     /// Change of the balance (the energy less what left) over what left.
     pub energy_change: f64,
-    /// The fraction of the start's energy that left.
+    /// The fraction of the start's energy that left (`radiated`).
     pub lost: f64,
+    /// `(radiated + driven)/radiated`: what the drive's balance holds besides the
+    /// radiation (none here).
+    pub unaccounted: f64,
 }
 
 /// The seed's surface loss (88): a thick slab (l_P = 1 nm, so U = a T⁴, and l_R =
@@ -1457,8 +1460,9 @@ pub fn surface_loss(per_length: usize) -> Result<SurfaceLossResult> {
         steps: sim.step,
         worst,
         samples,
-        energy_change: (end.balance() - balance0) / -end.driven,
-        lost: -end.driven / (e0 * ly),
+        energy_change: (end.balance() - balance0) / end.radiated,
+        lost: end.radiated / (e0 * ly),
+        unaccounted: (end.radiated + end.driven) / end.radiated,
     })
 }
 

@@ -178,7 +178,7 @@ impl Writer<'_> {
         let (dt, limit) = sim.last_dt.map_or((0.0, "none"), |c| (c.dt, c.limit.name()));
         let _ = writeln!(
             self.csv,
-            "{:.9e},{},{:.6e},{},{},{:.12e},{:.12e},{:.12e},{:.12e},{:.12e},{:.12e},{},{},{},{:.6e},{:.12e},{:.12e},{:.12e},{:.12e}",
+            "{:.9e},{},{:.6e},{},{},{:.12e},{:.12e},{:.12e},{:.12e},{:.12e},{:.12e},{},{},{},{:.6e},{:.12e},{:.12e},{:.12e},{:.12e},{:.12e}",
             sim.time,
             sim.step,
             dt,
@@ -197,7 +197,8 @@ impl Writer<'_> {
             t.gravitational,
             t.magnetic,
             t.driven,
-            t.radiation
+            t.radiation,
+            t.radiated
         );
     }
 }
@@ -207,7 +208,7 @@ impl Writer<'_> {
 pub const FRAGMENTS_HEADER: &str = "time_s,fragment,piece,particles,mass,x_m,y_m,vx_m_s,vy_m_s\n";
 
 pub const CSV_HEADER: &str =
-    "time_s,step,dt_s,dt_limit,particles,mass,momentum_x,momentum_y,kinetic_J,internal_J,total_J,inserted,removed,degenerate_stencils,floor_J,gravitational_J,magnetic_J,driven_J,radiation_J\n";
+    "time_s,step,dt_s,dt_limit,particles,mass,momentum_x,momentum_y,kinetic_J,internal_J,total_J,inserted,removed,degenerate_stencils,floor_J,gravitational_J,magnetic_J,driven_J,radiation_J,radiated_J\n";
 
 /// Where a run starts: a new simulation, or a checkpoint.
 pub enum Start {
@@ -381,6 +382,7 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
             "magnetic_J": totals.magnetic,
             "driven_J": totals.driven,
             "radiation_J": totals.radiation,
+            "radiated_J": totals.radiated,
             "total_energy_J": totals.energy(),
             "energy_drift_relative": (totals.balance() - initial.balance())
                 / if totals.driven == 0.0 { initial.energy() } else { initial.energy().abs().max(totals.driven.abs()) },

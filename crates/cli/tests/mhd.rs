@@ -205,6 +205,7 @@ fn a_thick_slab_radiates_two_sigma_t_to_the_fourth_from_each_face() {
     assert!(r.worst < 0.01, "energy off by {}: {:?}", r.worst, r.samples);
     assert!(r.lost > 0.3, "only {} of the energy left", r.lost);
     assert!(r.energy_change.abs() < 1e-6, "energy balance changed by {:e} of what left", r.energy_change);
+    assert!(r.unaccounted.abs() < 1e-12, "radiated_J and driven_J differ by {:e}", r.unaccounted);
 }
 
 /// Radiation diffusion in a thick gas: Zel'dovich's heat wave (κ = 16 σ l_R T³/3) from

@@ -27,6 +27,10 @@ pub struct Totals {
     /// Energy of the radiation the particles hold (J; J/m planar).
     #[serde(default)]
     pub radiation: f64,
+    /// Energy the radiation carried out through the free surfaces since the start (J;
+    /// J/m planar), counted in `driven` too (zero as [`Totals::of`] leaves it).
+    #[serde(default)]
+    pub radiated: f64,
     /// Energy delivered by the magnetic drive through the free surfaces since the
     /// start, less the heat that walls held at a temperature took and the radiation that left ([`crate::mhd`]; zero as [`Totals::of`] leaves it: see `Simulation::totals`).
     #[serde(default)]

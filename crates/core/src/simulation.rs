@@ -267,6 +267,8 @@ pub struct Checkpoint {
     pub mhd: Option<Mhd>,
     #[serde(default)]
     pub driven_energy: f64,
+    #[serde(default)]
+    pub radiated_energy: f64,
 }
 
 /// Scratch space reused from step to step (no allocation per particle per step).
@@ -376,8 +378,12 @@ pub struct Simulation {
     /// Magnetohydrodynamics (spec §5), if any.
     pub mhd: Option<Mhd>,
     /// Energy the magnetic drive has delivered through the free surfaces (J, J/m
-    /// planar, since the start): the Poynting flux into the plasma.
+    /// planar, since the start): the Poynting flux into the plasma, less the heat the
+    /// walls took and the radiation that left.
     pub driven_energy: f64,
+    /// Energy the radiation carried out through the free surfaces (J, J/m planar, since
+    /// the start; [`crate::physics::radiation`]).
+    pub radiated_energy: f64,
     /// Stencils that needed widening or the pseudo-inverse in the last step.
     pub degenerate_stencils: usize,
     /// Sub-steps the thermoelectric terms took in the last step (not part of the state).
@@ -416,6 +422,7 @@ impl Simulation {
             gravity: None,
             mhd: None,
             driven_energy: 0.0,
+            radiated_energy: 0.0,
             degenerate_stencils: 0,
             thermoelectric_substeps: 0,
             hall_substeps: 0,
@@ -459,6 +466,7 @@ impl Simulation {
             gravity: self.gravity,
             mhd: self.mhd.clone(),
             driven_energy: self.driven_energy,
+            radiated_energy: self.radiated_energy,
         }
     }
 
@@ -482,6 +490,7 @@ impl Simulation {
             gravity: c.gravity,
             mhd: c.mhd,
             driven_energy: c.driven_energy,
+            radiated_energy: c.radiated_energy,
             degenerate_stencils: 0,
             thermoelectric_substeps: 0,
             hall_substeps: 0,
@@ -716,6 +725,7 @@ impl Simulation {
         crate::diagnostics::Totals {
             gravitational: self.gravitational_energy(),
             driven: self.driven_energy,
+            radiated: self.radiated_energy,
             ..crate::diagnostics::Totals::of(&self.particles)
         }
     }
@@ -1078,6 +1088,7 @@ impl Simulation {
         give_heat(p, carrier, &w.specific, &w.conducted, report.temperature);
         // What left through the surface left the system, as the drive's energy came in.
         self.driven_energy -= report.lost;
+        self.radiated_energy += report.lost;
         Ok(())
     }
 
