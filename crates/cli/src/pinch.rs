@@ -334,20 +334,25 @@ pub fn implosion(text: &str, name: &str, end: f64, every: f64) -> Result<Implosi
 /// implosion, to be compared with the snowplow model. The snowplow's sheet holds all
 /// the gas it sweeps; a gas with γ = 5/3 shocks to only 4 times its density, and the
 /// pressure of the thick shell (its hoop force) slows it: γ near 1 is the snowplow's
-/// limit.
-pub fn column_text(per_radius: usize, rows: usize, end: f64, gamma: f64) -> String {
+/// limit. `ionising` gives the gas two temperatures and neon's ionisation from z0 = 0.1
+/// (`pinch_nonideal.toml`'s), the electrons paying the ionisation energy the shock
+/// gives them; no resistivity, so the field stays on the surface.
+pub fn column_text(per_radius: usize, rows: usize, end: f64, gamma: f64, ionising: bool) -> String {
     let r0 = 0.025;
     let s = r0 / per_radius as f64;
     let lz = rows as f64 * s;
-    let body = gas_body(
-        r#"current = { type = "pulse", peak = 1.5e6, rise = 1.0e-7, fall = 9.0e-7 }"#,
-        "neon",
-        gamma,
-        "",
-        [r0, lz],
-        s,
-        "density = 0.1, pressure = 9.07e4",
-    );
+    let current = r#"current = { type = "pulse", peak = 1.5e6, rise = 1.0e-7, fall = 9.0e-7 }"#;
+    let (mhd, material) = if ionising {
+        (
+            format!(
+                "{current}\nplasma = {{ ion_mass = 3.35e-26, charge = 0.1 }}\ntwo_temperature = true\nionisation = {{ element = \"neon\" }}"
+            ),
+            "specific_heat = 680.0\n",
+        )
+    } else {
+        (current.to_string(), "")
+    };
+    let body = gas_body(&mhd, "neon", gamma, material, [r0, lz], s, "density = 0.1, pressure = 9.07e4");
     format!(
         "# The seed's neon pinch without its neck: a 1D implosion.\n{}{body}",
         column_head("pinch_column", end, 0.03, lz)

@@ -1274,12 +1274,14 @@ fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
         )?;
     }
     writeln!(md, "\nTarget at 25 µm: {}\n", pass(ok))?;
-    writeln!(md, "## Implosion of the seed's column without its neck against the snowplow model (R0 = 2.5 cm, ρ0 = 0.1 kg/m³, the seed's current; 4 rows periodic in z)\n\nRadius: the outermost ring of particles plus half a spacing. Error: the largest |R/R_snowplow − 1| while the snowplow's sheet is beyond 0.1 R0 (1.01 µs). The snowplow's sheet holds all the gas it sweeps: γ = 5/3 shocks it only fourfold, and the thick shell's pressure slows it; γ = 1.01 (compression 201) is the snowplow's limit. Target (the seed's gas): within 15 % until stagnation.\n\n| γ | particles across R0 | error until 0.1 R0 | error until 0.2 R0 | R/R_snowplow at 0.5 µs | energy balance over delivered |\n|---:|---:|---:|---:|---:|---:|")?;
+    writeln!(md, "## Implosion of the seed's column without its neck against the snowplow model (R0 = 2.5 cm, ρ0 = 0.1 kg/m³, the seed's current; 4 rows periodic in z)\n\nRadius: the outermost ring of particles plus half a spacing. Error: the largest |R/R_snowplow − 1| while the snowplow's sheet is beyond 0.1 R0 (1.01 µs). The snowplow's sheet holds all the gas it sweeps: γ = 5/3 shocks it only fourfold, and the thick shell's pressure slows it; γ = 1.01 (compression 201) is the snowplow's limit. The ionising neon has two temperatures and neon's ionisation from z0 = 0.1 (the electrons pay the ionisation energy); no resistivity. Stagnation: the run's smallest radius, before 1.05 µs. Target (the seed's gas, γ = 5/3 with or without ionisation): within 15 % until stagnation.\n\n| gas | particles across R0 | error until 0.1 R0 | error until 0.2 R0 | within 15 % until | stagnation: t, R | R/R_snowplow at 0.5 µs | energy balance over delivered |\n|---|---:|---:|---:|---:|---:|---:|---:|")?;
     let mut ok = true;
     let mut curves = Vec::new();
-    for (gamma, label) in [(5.0 / 3.0, "5/3"), (1.01, "1.01")] {
+    for (gamma, ionising, label) in
+        [(5.0 / 3.0, false, "γ = 5/3"), (5.0 / 3.0, true, "γ = 5/3, ionising neon"), (1.01, false, "γ = 1.01")]
+    {
         for n in [50, 100 / scale] {
-            let text = crate::pinch::column_text(n, 4, 1.05e-6, gamma);
+            let text = crate::pinch::column_text(n, 4, 1.05e-6, gamma, ionising);
             let r = crate::pinch::implosion(&text, "column.toml", 1.05e-6, 1e-8)?;
             let until = |fraction: f64| {
                 r.trajectory
@@ -1288,15 +1290,21 @@ fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
                     .map(|s| (s.1 / s.2 - 1.0).abs())
                     .fold(0.0, f64::max)
             };
+            let within = r.trajectory.iter().find(|s| (s.1 / s.2 - 1.0).abs() > 0.15).map_or(f64::NAN, |s| s.0);
+            let smallest =
+                r.trajectory.iter().copied().fold((f64::NAN, f64::INFINITY, 0.0), |a, s| if s.1 < a.1 { s } else { a });
             let mid = r.trajectory.iter().find(|s| (s.0 - 0.5e-6).abs() < 1e-12).map_or(f64::NAN, |s| s.1 / s.2);
-            if label == "5/3" && n == 100 / scale {
+            if gamma > 1.5 && n == 100 / scale {
                 ok &= r.worst < 0.15;
             }
             writeln!(
                 md,
-                "| {label} | {n} | {:.1} % | {:.1} % | {:.3} | {:.1e} |",
+                "| {label} | {n} | {:.1} % | {:.1} % | {} | {:.2} µs, {:.1} mm | {:.3} | {:.1e} |",
                 100.0 * r.worst,
                 100.0 * until(0.2),
+                if within.is_nan() { "the end".to_string() } else { format!("{:.2} µs", 1e6 * within) },
+                1e6 * smallest.0,
+                1e3 * smallest.1,
                 mid,
                 r.energy_change
             )?;
@@ -1312,6 +1320,7 @@ fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
     let (sx, sy) = to_us(&curves[0].1, 2);
     let (ax, ay) = to_us(&curves[0].1, 1);
     let (bx, by) = to_us(&curves[1].1, 1);
+    let (cx, cy) = to_us(&curves[2].1, 1);
     chart(
         &out.join("pinch_snowplow.png"),
         "pinch radius against the snowplow model (seed's current, R0 = 2.5 cm)",
@@ -1320,7 +1329,13 @@ fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
         &[
             lineplot::Series { label: "snowplow", x: &sx, y: &sy, style: lineplot::SeriesStyle::Line },
             lineplot::Series { label: "hefp, γ = 5/3", x: &ax, y: &ay, style: lineplot::SeriesStyle::Points },
-            lineplot::Series { label: "hefp, γ = 1.01", x: &bx, y: &by, style: lineplot::SeriesStyle::Points },
+            lineplot::Series {
+                label: "hefp, γ = 5/3, ionising neon",
+                x: &bx,
+                y: &by,
+                style: lineplot::SeriesStyle::Points,
+            },
+            lineplot::Series { label: "hefp, γ = 1.01", x: &cx, y: &cy, style: lineplot::SeriesStyle::Points },
         ],
     )?;
     writeln!(md, "![pinch radius against the snowplow](pinch_snowplow.png)\n")?;

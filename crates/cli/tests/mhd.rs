@@ -35,7 +35,7 @@ fn a_bennett_pinch_stays_at_rest_for_ten_alfven_transits() {
 /// inside), and the drive's work enters each particle's total energy.
 #[test]
 fn a_thin_shell_implosion_follows_the_snowplow_and_conserves_energy() {
-    let text = pinch::column_text(50, 4, 0.9e-6, 1.01);
+    let text = pinch::column_text(50, 4, 0.9e-6, 1.01, false);
     let r = pinch::implosion(&text, "column.toml", 0.9e-6, 2e-8).unwrap_or_else(|e| panic!("{e}"));
     assert!(r.worst < 0.15, "radius off the snowplow by {} at worst: {:?}", r.worst, r.trajectory);
     assert!(r.energy_change.abs() < 1e-9, "energy balance changed by {:e} of the delivered", r.energy_change);

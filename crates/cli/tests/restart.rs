@@ -35,7 +35,7 @@ fn restart_from_a_checkpoint_gives_the_same_bits() {
 /// electrons' share of the energy and what the implicit steps need.
 #[test]
 fn a_driven_pinch_restarts_to_the_same_bits() {
-    let ideal = hefp::pinch::column_text(20, 4, 2.0e-7, 5.0 / 3.0);
+    let ideal = hefp::pinch::column_text(20, 4, 2.0e-7, 5.0 / 3.0, false);
     let non_ideal = ideal
         .replace(
             "[mhd]\n",
