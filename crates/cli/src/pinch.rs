@@ -1646,11 +1646,11 @@ pub fn hall_drift(per_radius: usize) -> Result<HallResult> {
 }
 
 #[derive(Clone, Debug)]
-pub struct ShearDecayResult {
+pub struct ViscousDecayResult {
     pub per_length: usize,
     pub steps: u64,
     /// The mode's amplitude with the viscosity over that without it, and the exact
-    /// `exp(−ν k² t)`.
+    /// decay, `exp(−ν k² t)` or `exp(−(4/3) ν k² t)`.
     pub ratio: f64,
     pub exact: f64,
     /// Change of the total energy over the kinetic energy the viscosity took.
@@ -1668,36 +1668,69 @@ fn bessel_j0(x: f64) -> f64 {
     sum
 }
 
-/// The ions' viscosity damping a shear: with a constant μ = 1 Pa s in a gas at rest
-/// (ρ = 1 kg/m³, 10⁵ Pa, γ = 1.4), a velocity along the layers decays as
-/// `exp(−ν k² t)`, ν = μ/ρ, to e^(−½) in 100 steps. Planar: `v_y = V sin(kx)` in a box of
-/// 1 cm periodic both ways, k = 2π/L; RZ (`axisymmetric`): `v_z = V J0(kr)` in a column of
-/// R = 1 cm inside a wall, `kR = 3.8317` (the wall passes no stress: J0'(kR) = 0),
-/// periodic over 1 cm in z. V = 1 m/s (Mach 0.003). The amplitude is the velocity's
-/// projection on the mode; the hydrodynamics' own damping is taken out with the run
-/// without the viscosity.
-pub fn shear_decay(per_length: usize, axisymmetric: bool) -> Result<ShearDecayResult> {
+/// The velocity mode the ions' viscosity damps in [`viscous_decay`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ViscousMode {
+    /// Along the layers: planar `v_y = V sin(kx)`, periodic both ways, k = 2π/L; RZ
+    /// `v_z = V J0(kr)` in a column inside a wall at `kR = 3.8317` (the wall passes no
+    /// stress: J0'(kR) = 0), periodic in z. Decays as `exp(−ν k² t)`.
+    Shear,
+    /// Along the wave: planar `v_x = V sin(kx)`; RZ `v_z = V sin(kz)` in the same
+    /// column, k = 2π/L. `∇·(2μS) = (4/3) μ ∂²w/∂x²`: decays as `exp(−(4/3) ν k² t)`.
+    Compression,
+}
+
+/// The ions' viscosity damping a velocity mode: with a constant μ = 1 Pa s in a gas at
+/// rest (ρ = 1 kg/m³, γ = 1.4), to e^(−½) in `steps` samples (and steps, unless the
+/// sound's Courant limit takes more), in a box of L = 1 cm (planar)
+/// or a column of R = 1 cm and 1 cm in z (`axisymmetric`). V = 1 m/s. The shear's gas is
+/// at 10⁵ Pa (Mach 0.003); the compression's at 1 Pa, so that sound (c k = 740 s⁻¹)
+/// does not move it in the run's 1 µs. The amplitude is the velocity's projection on
+/// the mode; the hydrodynamics' own damping is taken out with the run without the
+/// viscosity.
+pub fn viscous_decay(
+    per_length: usize,
+    axisymmetric: bool,
+    mode: ViscousMode,
+    steps: usize,
+) -> Result<ViscousDecayResult> {
     let (l, rho, mu, speed) = (0.01f64, 1.0f64, 1.0f64, 1.0f64);
-    let k = if axisymmetric { 3.831_705_970_207_512 / l } else { 2.0 * PI / l };
-    let end = 0.5 * rho / (mu * k * k);
+    let compression = mode == ViscousMode::Compression;
+    let k = if axisymmetric && !compression { 3.831_705_970_207_512 / l } else { 2.0 * PI / l };
+    let rate = if compression { 4.0 / 3.0 } else { 1.0 } * mu / rho * k * k;
+    let end = 0.5 / rate;
     let s = l / per_length as f64;
-    let profile = |x: f64| if axisymmetric { bessel_j0(k * x) } else { (k * x).sin() };
+    let pressure = if compression { 1.0 } else { 1e5 };
+    // The mode's shape at (x, y), and whether it is along x (else y).
+    let profile = |x: f64, y: f64| match (mode, axisymmetric) {
+        (ViscousMode::Shear, true) => bessel_j0(k * x),
+        (ViscousMode::Shear, false) | (ViscousMode::Compression, false) => (k * x).sin(),
+        (ViscousMode::Compression, true) => (k * y).sin(),
+    };
+    let along_x = compression && !axisymmetric;
     let run = |viscous: bool| -> Result<(Simulation, f64, f64)> {
         let head = if axisymmetric {
-            head("shear_decay", "axisymmetric", end, (0.0, l, l), &["axis", "wall"], "periodic")
+            head("viscous_decay", "axisymmetric", end, (0.0, l, l), &["axis", "wall"], "periodic")
         } else {
-            box_head("shear_decay", end, 0.0, l, l)
+            box_head("viscous_decay", end, 0.0, l, l)
         };
         let mhd =
             if viscous { format!("ion_viscosity = {{ type = \"constant\", value = {mu} }}") } else { String::new() };
-        let text = head + &gas_body(&mhd, "gas", 1.4, "", [l, l], s, &format!("density = {rho}, pressure = 1e5"));
-        let mut sim = build(&text, "shear_decay.toml")?;
-        for i in 0..sim.particles.len() {
-            sim.particles.vy[i] = speed * profile(sim.particles.x[i]);
+        let state = format!("density = {rho}, pressure = {pressure}");
+        let text = head + &gas_body(&mhd, "gas", 1.4, "", [l, l], s, &state);
+        let mut sim = build(&text, "viscous_decay.toml")?;
+        let p = &mut sim.particles;
+        for i in 0..p.len() {
+            let v = speed * profile(p.x[i], p.y[i]);
+            if along_x {
+                p.vx[i] = v;
+            } else {
+                p.vy[i] = v;
+            }
         }
         let start = sim.totals();
-        for step in 1..=100 {
-            run_steps(&mut sim, step as f64 * end / 100.0).map_err(|e| anyhow!("shear decay: {e}"))?;
+        for step in 1..=steps {
+            run_steps(&mut sim, step as f64 * end / steps as f64).map_err(|e| anyhow!("viscous decay: {e}"))?;
         }
         Ok((sim, start.energy(), start.kinetic))
     };
@@ -1705,8 +1738,8 @@ pub fn shear_decay(per_length: usize, axisymmetric: bool) -> Result<ShearDecayRe
         let p = &sim.particles;
         let (mut num, mut den) = (0.0, 0.0);
         for i in 0..p.len() {
-            let (v, f) = (p.mass[i] / p.rho[i], profile(p.x[i]));
-            num += v * p.vy[i] * f;
+            let (v, f) = (p.mass[i] / p.rho[i], profile(p.x[i], p.y[i]));
+            num += v * if along_x { p.vx[i] } else { p.vy[i] } * f;
             den += v * f * f;
         }
         num / den
@@ -1714,11 +1747,11 @@ pub fn shear_decay(per_length: usize, axisymmetric: bool) -> Result<ShearDecayRe
     let (with, energy0, kinetic0) = run(true)?;
     let (without, _, _) = run(false)?;
     let end_totals = with.totals();
-    Ok(ShearDecayResult {
+    Ok(ViscousDecayResult {
         per_length,
         steps: with.step,
         ratio: amplitude(&with) / amplitude(&without),
-        exact: (-mu / rho * k * k * end).exp(),
+        exact: (-rate * end).exp(),
         energy_change: (end_totals.energy() - energy0) / (kinetic0 - end_totals.kinetic),
     })
 }

@@ -1199,16 +1199,24 @@ fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
         writeln!(md, "| {n} | {:.2} % | {:.1e} |", 100.0 * r.l1, r.energy_change)?;
     }
     writeln!(md, "\nTarget at 40 across: {}\n", pass(ok))?;
-    writeln!(md, "## The ions' viscosity damping a shear (μ = 1 Pa s, ρ = 1 kg/m³; to e^(−½) in 100 steps)\n\nPlanar v_y = V sin(kx), periodic; RZ v_z = V J0(kr) inside a wall at kR = 3.8317. Exact: the amplitude exp(−ν k² t). Measured: the projection on the mode over that of the run without the viscosity. Target: within 1 % at 20 across (the test suite's bound).\n\n| geometry | particles across | amplitude / exact − 1 | energy change |\n|---|---:|---:|---:|")?;
+    writeln!(md, "## The ions' viscosity damping a shear and a compression (μ = 1 Pa s, ρ = 1 kg/m³; to e^(−½) in 100 steps)\n\nShear: planar v_y = V sin(kx), periodic; RZ v_z = V J0(kr) inside a wall at kR = 3.8317; exact exp(−ν k² t). Compression (the compressive part (μ/3)∇(∇·w) too, at 1 Pa): planar v_x = V sin(kx); RZ v_z = V sin(kz) in the same column; exact exp(−(4/3) ν k² t). Measured: the projection on the mode over that of the run without the viscosity. Target: within 1 % at 20 across (the test suite's bound).\n\n| mode | geometry | particles across | amplitude / exact − 1 | energy change |\n|---|---|---:|---:|---:|")?;
     let mut ok = true;
-    for rz in [false, true] {
-        for n in [10, 20, 40] {
-            let r = crate::pinch::shear_decay(n, rz)?;
-            if n == 20 {
-                ok &= (r.ratio / r.exact - 1.0).abs() < 0.01;
+    for mode in [crate::pinch::ViscousMode::Shear, crate::pinch::ViscousMode::Compression] {
+        for rz in [false, true] {
+            for n in [10, 20, 40] {
+                let r = crate::pinch::viscous_decay(n, rz, mode, 100)?;
+                if n == 20 {
+                    ok &= (r.ratio / r.exact - 1.0).abs() < 0.01;
+                }
+                let name = if rz { "RZ" } else { "planar" };
+                writeln!(
+                    md,
+                    "| {} | {name} | {n} | {:+.2} % | {:.1e} |",
+                    if mode == crate::pinch::ViscousMode::Shear { "shear" } else { "compression" },
+                    100.0 * (r.ratio / r.exact - 1.0),
+                    r.energy_change
+                )?;
             }
-            let name = if rz { "RZ" } else { "planar" };
-            writeln!(md, "| {name} | {n} | {:+.2} % | {:.1e} |", 100.0 * (r.ratio / r.exact - 1.0), r.energy_change)?;
         }
     }
     writeln!(md, "\nTarget at 20 across: {}\n", pass(ok))?;

@@ -302,24 +302,52 @@ fn the_hall_term_radiation_and_viscosity_give_the_same_bits_on_one_and_two_threa
         pool.install(|| {
             let h = pinch::hall_drift(10).unwrap_or_else(|e| panic!("{e}"));
             let r = pinch::heat_wave(30).unwrap_or_else(|e| panic!("{e}"));
-            let v = pinch::shear_decay(10, true).unwrap_or_else(|e| panic!("{e}"));
-            (h.l1.to_bits(), r.l1.to_bits(), r.energy_change.to_bits(), v.ratio.to_bits(), v.energy_change.to_bits())
+            let v = pinch::viscous_decay(10, true, pinch::ViscousMode::Shear, 100).unwrap_or_else(|e| panic!("{e}"));
+            let c =
+                pinch::viscous_decay(10, true, pinch::ViscousMode::Compression, 100).unwrap_or_else(|e| panic!("{e}"));
+            let bits = [h.l1, r.l1, r.energy_change, v.ratio, v.energy_change, c.ratio, c.energy_change];
+            bits.map(f64::to_bits)
         })
     };
     assert_eq!(go(1), go(2));
 }
 
 /// The ions' viscosity damps a shear as `exp(−ν k² t)`: planar `v_y = V sin(kx)` within
-/// 1 % at 20 across (measured +0.53 %; +1.76 % at 10, +0.23 % at 40), and in RZ an
+/// 1 % at 20 across (measured +0.53 %; +1.75 % at 10, +0.23 % at 40), and in RZ an
 /// axial `v_z = V J0(kr)` within 1 % (measured +0.28 %; +0.73 % at 10, +0.16 % at 40);
-/// the kinetic energy it takes is the heat it gives (to the solver's tolerance).
+/// the kinetic energy it takes is the heat it gives (to the solver's tolerance, 1e-6).
+/// With its compressive part a velocity along the wave, planar `v_x = V sin(kx)` and in
+/// RZ `v_z = V sin(kz)`, decays as `exp(−(4/3) ν k² t)` within 1 % at 20 across
+/// (measured +0.78 % in both; +2.88 % at 10, +0.24 % at 40), its energy to round-off
+/// (1e-10; measured 5e-14).
 #[test]
-fn the_ions_viscosity_damps_a_shear_at_its_exact_rate() {
-    for rz in [false, true] {
-        let r = pinch::shear_decay(20, rz).unwrap_or_else(|e| panic!("{e}"));
-        assert!((r.ratio / r.exact - 1.0).abs() < 0.01, "rz {rz}: decay {} against {}", r.ratio, r.exact);
-        assert!(r.energy_change.abs() < 1e-6, "rz {rz}: energy changed by {:e} of the heat", r.energy_change);
+fn the_ions_viscosity_damps_a_shear_and_a_compression_at_their_exact_rates() {
+    for (mode, energy) in [(pinch::ViscousMode::Shear, 1e-6), (pinch::ViscousMode::Compression, 1e-10)] {
+        for rz in [false, true] {
+            let r = pinch::viscous_decay(20, rz, mode, 100).unwrap_or_else(|e| panic!("{e}"));
+            assert!((r.ratio / r.exact - 1.0).abs() < 0.01, "{mode:?}, rz {rz}: decay {} against {}", r.ratio, r.exact);
+            assert!(r.energy_change.abs() < energy, "{mode:?}, rz {rz}: energy changed by {:e}", r.energy_change);
+        }
     }
+}
+
+/// The compressive part is explicit beside the implicit Laplacian, and the pair is
+/// stable at any step: one step to e^(−½) at 40 across (ν Δt/h² = 15) damps the mode by
+/// the scheme's own factor `(1 − c)/(1 + a)`, `a = (ν Δt/h²)(2 − 2 cos kh)` the implicit
+/// Laplacian's and `c = (ν Δt/3h²) sin² kh` the explicit central gradient of the central
+/// divergence (0.6371 against the exact 0.6065), within 0.2 % (measured 0.06 %, the
+/// hydrodynamics' part), and keeps the energy.
+#[test]
+fn the_compressive_viscosity_is_stable_at_a_step_fifteen_times_the_explicit_limit() {
+    let r = pinch::viscous_decay(40, false, pinch::ViscousMode::Compression, 1).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(r.steps, 1);
+    let kh = 2.0 * std::f64::consts::PI / 40.0;
+    // ν Δt k² = ½ · ¾: the run ends at e^(−½) of the (4/3) ν k² decay.
+    let number = 0.375 / (kh * kh);
+    let (a, c) = (number * (2.0 - 2.0 * kh.cos()), number / 3.0 * kh.sin().powi(2));
+    let scheme = (1.0 - c) / (1.0 + a);
+    assert!((r.ratio / scheme - 1.0).abs() < 2e-3, "one step damped by {} against the scheme's {scheme}", r.ratio);
+    assert!(r.energy_change.abs() < 1e-10, "energy changed by {:e} of the heat", r.energy_change);
 }
 
 /// Through a shock tube the electrons' share of compression is adiabatic, whatever

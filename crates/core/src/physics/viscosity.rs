@@ -1,29 +1,48 @@
-//! The ions' viscous stress `2 μ_v S` (spec §5, seed (61)–(65)), implicit in time so
-//! that the step is not held to `ρ h²/μ_v`, on the cells at the step's end, with μ_v
-//! from [`crate::ion_viscosity`].
+//! The ions' viscous stress `2 μ_v S` (spec §5, seed (61)–(65)), on the cells at the
+//! step's end, with μ_v from [`crate::ion_viscosity`]. For a viscosity that varies
+//! slowly, `∇·(2 μ S) = μ ∇²w + (μ/3) ∇(∇·w)`.
 //!
-//! For a viscosity that varies slowly, `∇·(2 μ S) = μ ∇²w + (μ/3) ∇(∇·w)`; the step
-//! takes the first, the vector Laplacian, which holds all of an incompressible shear:
-//! backward Euler across the Voronoi faces, each velocity component apart,
+//! **The vector Laplacian** `μ ∇²w`, which holds all of an incompressible shear, is
+//! implicit (backward Euler) so that the step is not held to `ρ h²/μ_v`: across the
+//! Voronoi faces, each velocity component apart,
 //!
 //! ```text
-//!   m_i (w_i' − w_i) = Δt Σ_f μ_f A_f (w_j' − w_i')/d_ij  −  Δt μ_i V_i (u_i'/r_i²) r̂
+//!   m_i (w_i' − w_i*) = Δt Σ_f μ_f A_f (w_j' − w_i')/d_ij  −  Δt μ_i V_i (u_i'/r_i²) r̂
 //! ```
 //!
 //! (`A_f` the face's area, `2π r l` in RZ, μ_f the harmonic mean; the last term the
-//! ring's, `−μ u/r²` of the radial component in RZ). The compressive part
-//! `(μ/3) ∇(∇·w)` is left out: in a shock the artificial viscosity is far larger.
-//! The couplings are symmetric, so momentum is conserved (along the axis in RZ), and
-//! the kinetic energy the step takes is each particle's heat:
+//! ring's, `−μ u/r²` of the radial component in RZ).
+//!
+//! **The compressive part** `(μ/3) ∇(∇·w)` is the gradient of an isotropic stress
+//! `−q`, `q_i = −(μ_i/3) D_i`: explicit, from the step's start velocities `w`, before the
+//! implicit solve (`w* = w + Δt F/m`). Each cell's divergence and the force are each
+//! other's adjoints over the same faces,
 //!
 //! ```text
-//!   Q_i = ½ Σ_f Δt c_f |w_i' − w_j'|² + Δt μ_i V_i u_i'²/r_i² + ½ m_i |w_i' − w_i|²
+//!   V_i D_i = Σ_f (A_f/2) n_f·(w_k − w_i) + [RZ] 2π a_i u_i,
+//!   F_i = −Σ_f (A_f/2) n_f (q_i + q_k) + [RZ] 2π a_i q_i r̂
+//! ```
+//!
+//! (`k` the particle across, or its mirror in a wall; `a_i` the cell's meridional area,
+//! `2π a_i = V_i/r_i`), so `Σ F·w = −Σ (μ/3) D² V`: the work is a dissipation. For a
+//! Fourier mode the explicit part takes at most a third of what the implicit one does
+//! (`(1 − c)/(1 + a)` with `c ≤ a/3`), so the pair is stable at any step. A face to the
+//! vacuum or to what takes no part is left out: the velocity taken as the cell's own
+//! there, the stress across it zero.
+//!
+//! The couplings are symmetric, so momentum is conserved (along the axis in RZ), and
+//! the kinetic energy the two take is each particle's heat:
+//!
+//! ```text
+//!   Q_i = ½ Σ_f Δt c_f |w_i' − w_j'|² + Δt μ_i V_i u_i'²/r_i² + ½ m_i |w_i' − w_i*|²
+//!         + Δt (μ_i/3) D_i² V_i − ½ m_i |w_i* − w_i|²
 //! ```
 //!
 //! (`c_f` the face's coupling), so the total energy is conserved to the solver's
 //! tolerance; the heat is the ions'. No stress crosses a free surface (traction free),
-//! a wall (the electrodes' zero tangential stress, seed (85)), the axis (its mirror is
-//! the ring term's) or into a solid.
+//! a wall (the electrodes' zero tangential stress, seed (85); the compressive part's
+//! normal stress does, against the wall's mirror), the axis (its mirror is the ring
+//! term's) or into a solid.
 
 use super::implicit::{across, harmonic, Across, NotConverged, System};
 use super::points::Points;
@@ -39,6 +58,11 @@ pub struct ViscousStep {
     ring: Vec<f64>,
     u: Vec<f64>,
     v: Vec<f64>,
+    /// The compressive part: each cell's `V D` (m³/s; m²/s planar), `q` (Pa), and the
+    /// velocity after it, `w*` (m/s).
+    dilatation: Vec<f64>,
+    q: Vec<f64>,
+    pushed: [Vec<f64>; 2],
 }
 
 /// The step's inputs besides the workspace.
@@ -61,7 +85,7 @@ impl ViscousStep {
         let pts = s.points;
         let rz = s.axisymmetric;
         let n = pts.n_real;
-        let ViscousStep { system, ring, u, v } = self;
+        let ViscousStep { system, ring, u, v, dilatation, q, pushed } = self;
         ring.clear();
         ring.extend((0..n).map(|i| {
             if rz && s.viscous[i] {
@@ -71,6 +95,8 @@ impl ViscousStep {
                 0.0
             }
         }));
+        compressive_push(s, vx, vy, dilatation, q, pushed);
+        let (vx0, vy0) = (&*vx, &*vy);
         // The same couplings for both components; the ring's on the radial one only.
         let assemble = |system: &mut System, velocity: &[f64], ring: Option<&[f64]>| {
             system.assemble(n, |i, row| {
@@ -88,12 +114,13 @@ impl ViscousStep {
                 }
             });
         };
-        assemble(system, vx, Some(ring.as_slice()));
-        system.solve(vx)?;
+        let [wx, wy] = &*pushed;
+        assemble(system, wx, Some(ring.as_slice()));
+        system.solve(wx)?;
         u.clear();
         u.extend_from_slice(system.solution());
-        assemble(system, vy, None);
-        system.solve(vy)?;
+        assemble(system, wy, None);
+        system.solve(wy)?;
         v.clear();
         v.extend_from_slice(system.solution());
         let (u, v, ring, system) = (&*u, &*v, &*ring, &*system);
@@ -104,11 +131,84 @@ impl ViscousStep {
             }
             let pairs: f64 =
                 system.couplings(i).map(|(c, j)| c * ((u[i] - u[j]).powi(2) + (v[i] - v[j]).powi(2))).sum();
-            let jump = (u[i] - vx[i]).powi(2) + (v[i] - vy[i]).powi(2);
-            *q = 0.5 * pairs + ring[i] * u[i] * u[i] + 0.5 * s.mass[i] * jump;
+            let jump = (u[i] - wx[i]).powi(2) + (v[i] - wy[i]).powi(2);
+            let push = (wx[i] - vx0[i]).powi(2) + (wy[i] - vy0[i]).powi(2);
+            let compressive = s.dt * s.mu[i] / 3.0 * dilatation[i] * dilatation[i] / s.cells.volume[i];
+            *q = 0.5 * pairs + ring[i] * u[i] * u[i] + 0.5 * s.mass[i] * (jump - push) + compressive;
         });
         vx[..n].copy_from_slice(u);
         vy[..n].copy_from_slice(v);
         Ok(())
     }
+}
+
+/// The compressive part's explicit push (see the module's comment): each viscous
+/// cell's `V D` into `dilatation`, its `q`, and `w* = w + Δt F/m` into `pushed`.
+fn compressive_push(
+    s: &Step,
+    vx: &[f64],
+    vy: &[f64],
+    dilatation: &mut Vec<f64>,
+    q: &mut Vec<f64>,
+    pushed: &mut [Vec<f64>; 2],
+) {
+    let pts = s.points;
+    let (rz, n) = (s.axisymmetric, pts.n_real);
+    // The particle across face neighbour `k`, and the signs its velocity is seen with.
+    let other = |k: u32| -> Option<(usize, [f64; 2])> {
+        match across(pts, k, rz, s.viscous) {
+            Across::Particle { source, .. } => Some((source, [1.0, 1.0])),
+            Across::Wall { point } => {
+                let image = &pts.images[point - n];
+                Some((image.source as usize, image.s))
+            }
+            Across::Axis | Across::Vacuum | Across::Closed => None,
+        }
+    };
+    let ring_area = |i: usize| if rz { 2.0 * PI * s.cells.area[i] } else { 0.0 };
+    dilatation.clear();
+    dilatation.par_extend((0..n).into_par_iter().map(|i| {
+        if !s.viscous[i] {
+            return 0.0;
+        }
+        let own: f64 = s
+            .cells
+            .faces_of(i)
+            .iter()
+            .filter_map(|f| {
+                let (k, sign) = other(f.neighbour)?;
+                Some(0.5 * f.area * (f.nx * (sign[0] * vx[k] - vx[i]) + f.ny * (sign[1] * vy[k] - vy[i])))
+            })
+            .sum();
+        own + ring_area(i) * vx[i]
+    }));
+    q.clear();
+    q.par_extend((0..n).into_par_iter().map(|i| {
+        if s.viscous[i] {
+            -s.mu[i] / 3.0 * dilatation[i] / s.cells.volume[i]
+        } else {
+            0.0
+        }
+    }));
+    let q = &*q;
+    let [wx, wy] = pushed;
+    wx.clear();
+    wy.clear();
+    wx.extend_from_slice(&vx[..n]);
+    wy.extend_from_slice(&vy[..n]);
+    (wx, wy).into_par_iter().enumerate().for_each(|(i, (wx, wy))| {
+        if !s.viscous[i] {
+            return;
+        }
+        let (mut fx, mut fy) = (ring_area(i) * q[i], 0.0);
+        for f in s.cells.faces_of(i) {
+            if let Some((k, _)) = other(f.neighbour) {
+                let stress = 0.5 * f.area * (q[i] + q[k]);
+                fx -= stress * f.nx;
+                fy -= stress * f.ny;
+            }
+        }
+        *wx += s.dt * fx / s.mass[i];
+        *wy += s.dt * fy / s.mass[i];
+    });
 }
