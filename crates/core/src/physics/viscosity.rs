@@ -160,7 +160,10 @@ fn compressive_push(
             Across::Particle { source, .. } => Some((source, [1.0, 1.0])),
             Across::Wall { point } => {
                 let image = &pts.images[point - n];
-                Some((image.source as usize, image.s))
+                let source = image.source as usize;
+                // The mirror of what takes no part takes none either (the force's
+                // adjoint would be missing from its side).
+                s.viscous[source].then_some((source, image.s))
             }
             Across::Axis | Across::Vacuum | Across::Closed => None,
         }
