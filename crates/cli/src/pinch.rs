@@ -9,7 +9,9 @@ use hefp_core::mhd::{self, Pinch, MU0};
 use hefp_core::Simulation;
 use hefp_exact::snowplow;
 use hefp_scenario::Scenario;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
+use std::fmt::Write as _;
 
 fn build(text: &str, name: &str) -> Result<Simulation> {
     let scenario = Scenario::parse(text, name).map_err(|e| anyhow!("{e}"))?;
@@ -273,8 +275,8 @@ pub struct ImplosionResult {
     pub energy_change: f64,
 }
 
-/// The outer radius of the pinch: the mean radius of the particles whose radius is
-/// within a spacing of the largest at their height band, mass-weighted.
+/// The outer radius of the pinch: the mass-weighted mean radius of the particles whose
+/// radius is within a spacing of the largest (over the whole column).
 fn outer_radius(sim: &Simulation, spacing: f64) -> f64 {
     let p = &sim.particles;
     let rmax = p.x.iter().copied().fold(0.0, f64::max);
@@ -289,6 +291,121 @@ fn outer_radius(sim: &Simulation, spacing: f64) -> f64 {
         sum / w
     } else {
         0.0
+    }
+}
+
+/// Share of a column's mass inside its mass radius.
+const MASS_FRACTION: f64 = 0.9;
+
+/// A current-driven pinch's radius through a run, beside the snowplow model of its
+/// column (R0 its outer radius at the start, ρ0 its mean density, the run's current):
+/// `hefp run` writes it as `pinch_radius.csv` and `pinch_radius.png` for an
+/// axisymmetric scenario driven by a current. Three radii: the outer one (as
+/// [`implosion`]'s: the mean radius of the outermost particles, within a spacing of
+/// the largest, plus half a spacing), and the radius inside which 90 % of the mass lies,
+/// of the whole column and of its middle tenth in z (where the gallery's necks are). A
+/// blown-off layer carries the outer radius out with it; the mass radii follow the
+/// shell.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct RadiusTrack {
+    /// R0 (m), ρ0 (kg/m³) and the particles' spacing (m) at the start.
+    pub r0: f64,
+    pub rho0: f64,
+    pub spacing: f64,
+    /// Mid-height (m) and half the middle band's height (m).
+    pub mid: f64,
+    pub half_band: f64,
+    /// `time_s,outer_m,mass_radius_m,mass_radius_mid_m` rows, one per step.
+    pub csv: String,
+    #[serde(skip)]
+    sorted: Vec<(f64, f64)>,
+}
+
+pub const RADIUS_HEADER: &str = "time_s,outer_m,mass_radius_m,mass_radius_mid_m\n";
+
+impl RadiusTrack {
+    /// The track of a simulation at its start: `None` unless it is axisymmetric and
+    /// driven by a current.
+    pub fn of(sim: &Simulation) -> Option<RadiusTrack> {
+        let p = &sim.particles;
+        if !sim.geometry.is_axisymmetric() || sim.mhd.as_ref()?.current.is_none() || p.is_empty() {
+            return None;
+        }
+        let mut h = p.h.clone();
+        h.sort_by(f64::total_cmp);
+        let spacing = h[h.len() / 2];
+        let mass: f64 = p.mass.iter().sum();
+        let rho0 = p.mass.iter().zip(&p.rho).map(|(m, r)| m * r).sum::<f64>() / mass;
+        let [y0, y1] = [sim.domain.min[1], sim.domain.max[1]];
+        let mut track = RadiusTrack {
+            r0: outer_radius(sim, spacing) + 0.5 * spacing,
+            rho0,
+            spacing,
+            mid: 0.5 * (y0 + y1),
+            half_band: 0.05 * (y1 - y0),
+            csv: RADIUS_HEADER.to_string(),
+            sorted: Vec::new(),
+        };
+        track.record(sim);
+        Some(track)
+    }
+
+    /// Appends the simulation's radii now.
+    pub fn record(&mut self, sim: &Simulation) {
+        let p = &sim.particles;
+        let outer = outer_radius(sim, self.spacing) + 0.5 * self.spacing;
+        let mut mass_radius = |band: bool| {
+            self.sorted.clear();
+            self.sorted.extend(
+                (0..p.len())
+                    .filter(|&i| !band || (p.y[i] - self.mid).abs() < self.half_band)
+                    .map(|i| (p.x[i], p.mass[i])),
+            );
+            self.sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let total: f64 = self.sorted.iter().map(|s| s.1).sum();
+            let mut inside = 0.0;
+            self.sorted
+                .iter()
+                .find(|s| {
+                    inside += s.1;
+                    inside >= MASS_FRACTION * total
+                })
+                .map_or(f64::NAN, |s| s.0)
+        };
+        let (whole, middle) = (mass_radius(false), mass_radius(true));
+        let _ = writeln!(self.csv, "{:.9e},{:.9e},{:.9e},{:.9e}", sim.time, outer, whole, middle);
+    }
+
+    /// Writes `pinch_radius.csv` and `pinch_radius.png` into `dir`, the snowplow's
+    /// sheet to `end` (s) with the run's current.
+    pub fn write(&self, dir: &std::path::Path, sim: &Simulation, end: f64) -> Result<()> {
+        hefp_output::atomic::write(&dir.join("pinch_radius.csv"), self.csv.as_bytes())?;
+        let Some(current) = sim.mhd.as_ref().and_then(|m| m.current.clone()) else { return Ok(()) };
+        let sheet = snowplow::trajectory(self.rho0, self.r0, |t| current.at(t), 0.01 * self.r0, end, 20_000);
+        let rows: Vec<Vec<f64>> =
+            self.csv.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap_or(f64::NAN)).collect()).collect();
+        let column = |k: usize| -> (Vec<f64>, Vec<f64>) { rows.iter().map(|r| (1e6 * r[0], 1e3 * r[k])).unzip() };
+        let (sx, sy): (Vec<f64>, Vec<f64>) = sheet.iter().map(|s| (1e6 * s.0, 1e3 * s.1)).unzip();
+        let ((ox, oy), (wx, wy), (mx, my)) = (column(1), column(2), column(3));
+        use hefp_output::lineplot::{render_lines, Series, SeriesStyle};
+        render_lines(
+            &dir.join("pinch_radius.png"),
+            &format!(
+                "pinch radius against the snowplow model (R0 = {:.1} mm, ρ0 = {:.3} kg/m³)",
+                1e3 * self.r0,
+                self.rho0
+            ),
+            "t [µs]",
+            "R [mm]",
+            &[
+                Series { label: "snowplow", x: &sx, y: &sy, style: SeriesStyle::Line },
+                Series { label: "outer radius", x: &ox, y: &oy, style: SeriesStyle::Line },
+                Series { label: "90 % of the mass", x: &wx, y: &wy, style: SeriesStyle::Line },
+                Series { label: "90 % of the mass, mid-height", x: &mx, y: &my, style: SeriesStyle::Line },
+            ],
+            false,
+        )
+        .map_err(|e| anyhow!("pinch radius plot: {e}"))
     }
 }
 

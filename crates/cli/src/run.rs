@@ -9,6 +9,8 @@
 //! RUN/diagnostics.csv      one row per step: conservation totals, dt and its limit
 //! RUN/fragments.csv        the fragments of solid at each output: mass, centre, velocity
 //! RUN/conservation.png     energy and mass drift against time
+//! RUN/pinch_radius.csv     a current-driven pinch (RZ): its radii, one row per step,
+//! RUN/pinch_radius.png     and their plot beside the snowplow model
 //! RUN/output/NNNNNN.vtp    particle fields, VTK XML; RUN/output.pvd is the series
 //! RUN/pictures/F_NNNNNN.png
 //! RUN/failure.vtp          the state at a failure, if the run went unstable
@@ -21,6 +23,7 @@
 //! from it at every step.
 
 use crate::frames::{self, Derived};
+use crate::pinch::RadiusTrack;
 use anyhow::{Context, Result};
 use hefp_core::diagnostics::Totals;
 use hefp_core::Simulation;
@@ -68,6 +71,8 @@ pub struct RunState {
     pub fragments: String,
     pub next_output: usize,
     pub initial: Totals,
+    #[serde(default)]
+    pub radius: Option<RadiusTrack>,
 }
 
 pub const CHECKPOINT: &str = "checkpoint.bin";
@@ -132,6 +137,7 @@ struct Writer<'a> {
     fragments: String,
     output_seconds: f64,
     last_output: Option<PathBuf>,
+    radius: Option<RadiusTrack>,
 }
 
 impl Writer<'_> {
@@ -157,6 +163,9 @@ impl Writer<'_> {
             picture::render_png(&png, &all, &opts).map_err(|e| anyhow::anyhow!("picture {}: {e}", png.display()))?;
         }
         atomic::write(&self.dir.join("diagnostics.csv"), self.csv.as_bytes())?;
+        if let Some(track) = &self.radius {
+            track.write(self.dir, sim, self.plan.end_time)?;
+        }
         let fragments = sim.fragments();
         if !fragments.is_empty() {
             for (k, f) in fragments.iter().enumerate() {
@@ -174,6 +183,9 @@ impl Writer<'_> {
     }
 
     fn record(&mut self, sim: &Simulation) {
+        if let Some(track) = &mut self.radius {
+            track.record(sim);
+        }
         let t = sim.totals();
         let (dt, limit) = sim.last_dt.map_or((0.0, "none"), |c| (c.dt, c.limit.name()));
         let _ = writeln!(
@@ -260,17 +272,21 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
         fragments: FRAGMENTS_HEADER.to_string(),
         output_seconds: 0.0,
         last_output: None,
+        radius: None,
     };
     let (mut sim, mut next, initial) = match start {
         Start::Resume(state) => {
             w.series = state.series;
             w.csv = state.csv;
             w.fragments = state.fragments;
+            w.radius = state.radius;
             (Simulation::restart(state.sim), state.next_output, state.initial)
         }
         Start::Fresh(sim) => {
             atomic::write(&dir.join("scenario.toml"), plan.scenario_text.as_bytes())?;
             w.record(&sim);
+            // The track records its first row as it starts.
+            w.radius = RadiusTrack::of(&sim);
             w.output(&sim)?;
             let initial = sim.totals();
             (sim, 0, initial)
@@ -323,6 +339,7 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
                 fragments: w.fragments.clone(),
                 next_output: next,
                 initial,
+                radius: w.radius.clone(),
             };
             write_checkpoint(dir, &state)?;
             if let (Some(t), Some(dt)) = (next_checkpoint.as_mut(), plan.checkpoint_every) {
@@ -359,6 +376,9 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
     let totals = sim.totals();
     atomic::write(&dir.join("diagnostics.csv"), w.csv.as_bytes())?;
     conservation_plot(dir, &w.csv)?;
+    if let Some(track) = &w.radius {
+        track.write(dir, &sim, plan.end_time)?;
+    }
     let wall_seconds = wall.elapsed().as_secs_f64();
     let manifest = serde_json::json!({
         "hefp_version": env!("CARGO_PKG_VERSION"),

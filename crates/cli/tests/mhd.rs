@@ -41,6 +41,44 @@ fn a_thin_shell_implosion_follows_the_snowplow_and_conserves_energy() {
     assert!(r.energy_change.abs() < 1e-9, "energy balance changed by {:e} of the delivered", r.energy_change);
 }
 
+/// `hefp run` tracks a current-driven pinch's radius (`pinch_radius.csv`): for the
+/// thin-shell column (γ = 1.01) at 20 across, its outer radius starts at R0 and the
+/// radius of 90 % of its mass follows the snowplow's sheet within 15 % from when the
+/// sheet is inside √0.9 R0 (where the snowplow's own 90 % lies on the sheet) until it
+/// reaches 0.2 R0 (measured 2.8 %; the outer radius, which
+/// `a_thin_shell_implosion_follows_the_snowplow_and_conserves_energy` checks at 50
+/// across, is 14.9 % off at 20).
+#[test]
+fn a_run_tracks_the_pinch_radius_beside_the_snowplow() {
+    use hefp::run::{self, RunPlan, Start, Verbosity};
+    let text = pinch::column_text(20, 4, 0.9e-6, 1.01, false);
+    let scenario = hefp_scenario::Scenario::parse(&text, "column.toml").unwrap_or_else(|e| panic!("{e}"));
+    let plan = RunPlan::from_scenario(&scenario);
+    let parent = tempfile::tempdir().expect("tempdir");
+    let dir = run::new_run_dir(parent.path(), "column").expect("dir");
+    let sim = scenario.build().unwrap_or_else(|e| panic!("{e}"));
+    let current = sim.mhd.as_ref().and_then(|m| m.current.clone()).expect("a current");
+    run::run(Start::Fresh(sim), &plan, &dir, Verbosity::Quiet).unwrap_or_else(|e| panic!("{e}"));
+    assert!(dir.join("pinch_radius.png").exists());
+    let csv = std::fs::read_to_string(dir.join("pinch_radius.csv")).expect("pinch_radius.csv");
+    let rows: Vec<Vec<f64>> =
+        csv.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().expect("a number")).collect()).collect();
+    let r0 = rows[0][1];
+    assert!((r0 - 0.025).abs() < 1e-12, "R0 {r0}");
+    let sheet = hefp_exact::snowplow::trajectory(0.1, r0, |t| current.at(t), 0.01 * r0, 0.9e-6, 20_000);
+    let mut worst = 0.0f64;
+    for row in &rows {
+        let Some(exact) = hefp_exact::snowplow::radius_at(&sheet, row[0]) else { continue };
+        if exact < 0.2 * r0 {
+            break;
+        }
+        if exact < 0.9f64.sqrt() * r0 {
+            worst = worst.max((row[2] / exact - 1.0).abs());
+        }
+    }
+    assert!(worst > 0.0 && worst < 0.15, "90 % of the mass off the snowplow by {worst}");
+}
+
 /// A driven pinch with a field inside (a Bennett profile under the column's current
 /// pulse) gives the same bits on one and two threads: the drive's limit on the step and
 /// its delivered energy are reduced in a fixed order.
@@ -313,7 +351,7 @@ fn the_hall_term_radiation_and_viscosity_give_the_same_bits_on_one_and_two_threa
 }
 
 /// The ions' viscosity damps a shear as `exp(−ν k² t)`: planar `v_y = V sin(kx)` within
-/// 1 % at 20 across (measured +0.53 %; +1.75 % at 10, +0.23 % at 40), and in RZ an
+/// 1 % at 20 across (measured +0.53 %; +1.76 % at 10, +0.23 % at 40), and in RZ an
 /// axial `v_z = V J0(kr)` within 1 % (measured +0.28 %; +0.73 % at 10, +0.16 % at 40);
 /// the kinetic energy it takes is the heat it gives (to the solver's tolerance, 1e-6).
 /// With its compressive part a velocity along the wave, planar `v_x = V sin(kx)` and in

@@ -57,6 +57,8 @@ fn a_driven_pinch_restarts_to_the_same_bits() {
         let b = run::run(Start::Resume(state), &plan, &again, Verbosity::Quiet).expect("resumes");
         assert_eq!(a.steps, b.steps);
         assert_eq!(a.particles, b.particles, "restarted run differs");
+        let radii = |d: &std::path::Path| std::fs::read_to_string(d.join("pinch_radius.csv")).expect("radii");
+        assert_eq!(radii(&whole), radii(&again), "the pinch's radius track differs after the restart");
         // Resistive: the field has diffused into the plasma (ideal: none inside).
         let resistive = text.contains("resistivity");
         assert_eq!(a.particles.flux.iter().any(|&f| f != 0.0), resistive, "resistive {resistive}");
