@@ -270,6 +270,9 @@ pub struct ImplosionResult {
     pub trajectory: Vec<(f64, f64, f64)>,
     /// Largest |R_sim/R_snowplow − 1| while the snowplow's radius is above 0.1 R0.
     pub worst: f64,
+    /// The same of the radius of 90 % of the mass, from when the sheet is inside
+    /// √0.9 R0 (where the snowplow's own 90 % is on its sheet).
+    pub mass_worst: f64,
     /// Energy balance (kinetic + internal + magnetic − delivered) at the end over the
     /// energy delivered.
     pub energy_change: f64,
@@ -296,6 +299,29 @@ fn outer_radius(sim: &Simulation, spacing: f64) -> f64 {
 
 /// Share of a column's mass inside its mass radius.
 const MASS_FRACTION: f64 = 0.9;
+
+/// The radius (m) inside which [`MASS_FRACTION`] of the pinch's mass lies, of the
+/// particles within `band` (mid-height and half-height, m) if given; `sorted` is
+/// workspace.
+fn mass_radius(sim: &Simulation, band: Option<(f64, f64)>, sorted: &mut Vec<(f64, f64)>) -> f64 {
+    let p = &sim.particles;
+    sorted.clear();
+    sorted.extend(
+        (0..p.len())
+            .filter(|&i| band.is_none_or(|(mid, half)| (p.y[i] - mid).abs() < half))
+            .map(|i| (p.x[i], p.mass[i])),
+    );
+    sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let total: f64 = sorted.iter().map(|s| s.1).sum();
+    let mut inside = 0.0;
+    sorted
+        .iter()
+        .find(|s| {
+            inside += s.1;
+            inside >= MASS_FRACTION * total
+        })
+        .map_or(f64::NAN, |s| s.0)
+}
 
 /// A current-driven pinch's radius through a run, beside the snowplow model of its
 /// column (R0 its outer radius at the start, ρ0 its mean density, the run's current):
@@ -352,27 +378,9 @@ impl RadiusTrack {
 
     /// Appends the simulation's radii now.
     pub fn record(&mut self, sim: &Simulation) {
-        let p = &sim.particles;
         let outer = outer_radius(sim, self.spacing) + 0.5 * self.spacing;
-        let mut mass_radius = |band: bool| {
-            self.sorted.clear();
-            self.sorted.extend(
-                (0..p.len())
-                    .filter(|&i| !band || (p.y[i] - self.mid).abs() < self.half_band)
-                    .map(|i| (p.x[i], p.mass[i])),
-            );
-            self.sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let total: f64 = self.sorted.iter().map(|s| s.1).sum();
-            let mut inside = 0.0;
-            self.sorted
-                .iter()
-                .find(|s| {
-                    inside += s.1;
-                    inside >= MASS_FRACTION * total
-                })
-                .map_or(f64::NAN, |s| s.0)
-        };
-        let (whole, middle) = (mass_radius(false), mass_radius(true));
+        let whole = mass_radius(sim, None, &mut self.sorted);
+        let middle = mass_radius(sim, Some((self.mid, self.half_band)), &mut self.sorted);
         let _ = writeln!(self.csv, "{:.9e},{:.9e},{:.9e},{:.9e}", sim.time, outer, whole, middle);
     }
 
@@ -423,7 +431,8 @@ pub fn implosion(text: &str, name: &str, end: f64, every: f64) -> Result<Implosi
     let sheet = snowplow::trajectory(rho0, r0, |t| current.at(t), 0.01 * r0, end, 200_000);
     let e0 = sim.totals().balance();
     let mut trajectory = Vec::new();
-    let mut worst = 0.0f64;
+    let (mut worst, mut mass_worst) = (0.0f64, 0.0f64);
+    let mut sorted = Vec::new();
     let mut t = 0.0;
     while t < end {
         t = (t + every).min(end);
@@ -433,6 +442,9 @@ pub fn implosion(text: &str, name: &str, end: f64, every: f64) -> Result<Implosi
         trajectory.push((t, r, exact));
         if exact > 0.1 * r0 {
             worst = worst.max((r / exact - 1.0).abs());
+            if exact < MASS_FRACTION.sqrt() * r0 {
+                mass_worst = mass_worst.max((mass_radius(&sim, None, &mut sorted) / exact - 1.0).abs());
+            }
         }
     }
     let totals = sim.totals();
@@ -441,6 +453,7 @@ pub fn implosion(text: &str, name: &str, end: f64, every: f64) -> Result<Implosi
         particles: sim.particles.len(),
         trajectory,
         worst,
+        mass_worst,
         energy_change: (totals.balance() - e0) / totals.driven.abs().max(f64::MIN_POSITIVE),
     })
 }

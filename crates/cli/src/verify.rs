@@ -1282,7 +1282,7 @@ fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
         )?;
     }
     writeln!(md, "\nTarget at 25 µm: {}\n", pass(ok))?;
-    writeln!(md, "## Implosion of the seed's column without its neck against the snowplow model (R0 = 2.5 cm, ρ0 = 0.1 kg/m³, the seed's current; 4 rows periodic in z)\n\nRadius: the outermost ring of particles plus half a spacing. Error: the largest |R/R_snowplow − 1| while the snowplow's sheet is beyond 0.1 R0 (1.01 µs). The snowplow's sheet holds all the gas it sweeps: γ = 5/3 shocks it only fourfold, and the thick shell's pressure slows it; γ = 1.01 (compression 201) is the snowplow's limit. The ionising neon has two temperatures and neon's ionisation from z0 = 0.1 (the electrons pay the ionisation energy); no resistivity. Stagnation: the run's smallest radius, before 1.05 µs. Target (the seed's gas, γ = 5/3 with or without ionisation): within 15 % until stagnation.\n\n| gas | particles across R0 | error until 0.1 R0 | error until 0.2 R0 | within 15 % until | stagnation: t, R | R/R_snowplow at 0.5 µs | energy balance over delivered |\n|---|---:|---:|---:|---:|---:|---:|---:|")?;
+    writeln!(md, "## Implosion of the seed's column without its neck against the snowplow model (R0 = 2.5 cm, ρ0 = 0.1 kg/m³, the seed's current; 4 rows periodic in z)\n\nRadius: the outermost ring of particles plus half a spacing. Error: the largest |R/R_snowplow − 1| while the snowplow's sheet is beyond 0.1 R0 (1.01 µs). The snowplow's sheet holds all the gas it sweeps: γ = 5/3 shocks it only fourfold, and the thick shell's pressure slows it; γ = 1.01 (compression 201) is the snowplow's limit. The ionising neon has two temperatures and neon's ionisation from z0 = 0.1 (the electrons pay the ionisation energy); no resistivity. Stagnation: the run's smallest radius, before 1.05 µs. Mass radius: the radius of 90 % of the mass, against the sheet from when it is inside √0.9 R0 to 0.1 R0. Target (the seed's gas, γ = 5/3 with or without ionisation): within 15 % until stagnation.\n\n| gas | particles across R0 | error until 0.1 R0 | error until 0.2 R0 | within 15 % until | stagnation: t, R | R/R_snowplow at 0.5 µs | mass radius's error until 0.1 R0 | energy balance over delivered |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|")?;
     let mut ok = true;
     let mut curves = Vec::new();
     for (gamma, ionising, label) in
@@ -1307,13 +1307,14 @@ fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
             }
             writeln!(
                 md,
-                "| {label} | {n} | {:.1} % | {:.1} % | {} | {:.2} µs, {:.1} mm | {:.3} | {:.1e} |",
+                "| {label} | {n} | {:.1} % | {:.1} % | {} | {:.2} µs, {:.1} mm | {:.3} | {:.1} % | {:.1e} |",
                 100.0 * r.worst,
                 100.0 * until(0.2),
                 if within.is_nan() { "the end".to_string() } else { format!("{:.2} µs", 1e6 * within) },
                 1e6 * smallest.0,
                 1e3 * smallest.1,
                 mid,
+                100.0 * r.mass_worst,
                 r.energy_change
             )?;
             if n == 100 / scale {
