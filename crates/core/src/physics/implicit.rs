@@ -162,14 +162,16 @@ impl System {
         }
         self.x.copy_from_slice(start);
         let System { coupling, column, count, diag, rhs, x, r, z, p, q, partials } = self;
-        let apply = |x: &[f64], y: &mut [f64]| {
-            y.par_iter_mut().enumerate().for_each(|(i, y)| {
+        // y = A x on chunk `c` of the rows.
+        let apply = |c: usize, x: &[f64], y: &mut [f64]| {
+            for (k, y) in y.iter_mut().enumerate() {
+                let i = c * CHUNK + k;
                 let row = i * MAX_FACES;
                 let off: f64 = (0..count[i] as usize).map(|k| coupling[row + k] * x[column[row + k] as usize]).sum();
                 *y = diag[i] * x[i] - off;
-            });
+            }
         };
-        apply(x, q);
+        q.par_chunks_mut(CHUNK).enumerate().for_each(|(c, q)| apply(c, x, q));
         (r.as_mut_slice(), z.as_mut_slice(), p.as_mut_slice()).into_par_iter().enumerate().for_each(
             |(i, (r, z, p))| {
                 *r = rhs[i] - q[i];
@@ -181,20 +183,37 @@ impl System {
         let scale = dot(rhs, q, partials);
         let mut rz = dot(r, z, partials);
         let mut iterations = 0;
+        // Each iteration in three passes over the rows: q = A p with its chunk's share
+        // of p·q; x, r, z with theirs of r·z; p. The chunks' sums are those of
+        // [`dot`], added in the same order: the same bits as five passes.
         while rz > TOLERANCE * TOLERANCE * scale {
             if iterations == MAX_ITERATIONS || !rz.is_finite() {
                 return Err(NotConverged { iterations, residual: (rz / scale).sqrt() });
             }
-            apply(p, q);
-            let alpha = rz / dot(p, q, partials);
-            (x.as_mut_slice(), r.as_mut_slice(), z.as_mut_slice()).into_par_iter().enumerate().for_each(
-                |(i, (x, r, z))| {
-                    *x += alpha * p[i];
-                    *r -= alpha * q[i];
-                    *z = *r / diag[i];
-                },
-            );
-            let next = dot(r, z, partials);
+            let p_now: &[f64] = p;
+            q.par_chunks_mut(CHUNK)
+                .enumerate()
+                .map(|(c, q)| {
+                    apply(c, p_now, q);
+                    p_now[c * CHUNK..].iter().zip(q.iter()).map(|(u, v)| u * v).sum::<f64>()
+                })
+                .collect_into_vec(partials);
+            let alpha = rz / partials.iter().sum::<f64>();
+            let q_now: &[f64] = q;
+            (x.par_chunks_mut(CHUNK), r.par_chunks_mut(CHUNK), z.par_chunks_mut(CHUNK))
+                .into_par_iter()
+                .enumerate()
+                .map(|(c, (x, r, z))| {
+                    for k in 0..x.len() {
+                        let i = c * CHUNK + k;
+                        x[k] += alpha * p_now[i];
+                        r[k] -= alpha * q_now[i];
+                        z[k] = r[k] / diag[i];
+                    }
+                    r.iter().zip(z.iter()).map(|(u, v)| u * v).sum::<f64>()
+                })
+                .collect_into_vec(partials);
+            let next = partials.iter().sum::<f64>();
             let beta = next / rz;
             rz = next;
             p.par_iter_mut().zip(z.par_iter()).for_each(|(p, z)| *p = z + beta * *p);
