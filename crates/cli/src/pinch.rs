@@ -1297,7 +1297,7 @@ fn thermoelectric_coefficients(te: f64, b: f64) -> (f64, f64, f64) {
     use hefp_core::braginskii::Electrons;
     use hefp_core::conductivity::electron_hall_parameter;
     use hefp_core::resistivity::{BOLTZMANN, ELECTRON_MASS, ELEMENTARY_CHARGE};
-    let (tau, x) = electron_hall_parameter(1e24, te, 1.0, b);
+    let (tau, x) = electron_hall_parameter(1e24, te, 1.0, b, 0.0);
     let e = Electrons::at_charge(1.0);
     let over_x = e.thermal_force_cross_over_x(x);
     (e.thermal_force(x), ELEMENTARY_CHARGE * b * tau / ELECTRON_MASS * over_x, BOLTZMANN * tau / ELECTRON_MASS * over_x)

@@ -12,7 +12,19 @@
 //!
 //! with γ⊥ from [`crate::braginskii`]: Spitzer's `3.16 n_e k² T_e τ_e/m_e` without a
 //! field at Z = 1 (12.5 at Z = ∞), falling as `1/x²` in a strong one; Z is each
-//! particle's charge.
+//! particle's charge, and the ions' charge Zi = max(Z, 1) (a partly ionised gas's ions
+//! are singly charged, as the resistivity's).
+//!
+//! **Neutrals.** In a partly ionised gas (Z < 1) the electrons also collide with the
+//! neutral atoms, a fraction `1 − Z` of them, at the resistivity's momentum-transfer
+//! cross-section σ_en ([`crate::resistivity`]):
+//!
+//! ```text
+//!   1/τ_e = 1/τ_ei + ν_en,   ν_en = ((1 − Z)/Z) n_e σ_en v̄_e,   v̄_e = √(8 k T_e/(π m_e))
+//! ```
+//!
+//! which shortens τ_e for the conduction and the thermoelectric coefficients as the
+//! drag raises η (a Lorentz-gas correction to Braginskii's coefficients is left out).
 //!
 //! **The ions**, across the field (Braginskii 1965; NRL Plasma Formulary):
 //!
@@ -44,17 +56,33 @@ pub fn electron_collision_time(ne: f64, te_ev: f64, z: f64) -> f64 {
     3.44e5 * te_ev.powf(1.5) / (ne * 1e-6 * z * coulomb_log(ne, te_ev, z))
 }
 
-/// The electrons' collision time τ_e (s) and Hall parameter `x = e |B| τ_e/m_e` at
-/// density `ne` (m⁻³), temperature `te` (K), charge `z` and field `b` (T).
-pub fn electron_hall_parameter(ne: f64, te: f64, z: f64, b: f64) -> (f64, f64) {
-    let tau = electron_collision_time(ne, te / KELVIN_PER_EV, z);
+/// The electron–neutral collision frequency per electron density, `ν_en/n_e` (m³/s), at
+/// electron temperature `te` (K) and mean charge `z` (0 where `z ≥ 1`), cross-section
+/// `neutral_cross_section` (m²).
+pub fn electron_neutral_rate(te: f64, z: f64, neutral_cross_section: f64) -> f64 {
+    if z < 1.0 && neutral_cross_section > 0.0 {
+        let mean_speed = (8.0 * BOLTZMANN * te / (std::f64::consts::PI * ELECTRON_MASS)).sqrt();
+        (1.0 - z) / z * neutral_cross_section * mean_speed
+    } else {
+        0.0
+    }
+}
+
+/// The electrons' collision time τ_e (s), with the ions (charge max(z, 1)) and the
+/// neutrals, and Hall parameter `x = e |B| τ_e/m_e` at density `ne` (m⁻³), temperature
+/// `te` (K), mean charge `z`, field `b` (T) and electron–neutral cross-section
+/// `neutral_cross_section` (m²).
+pub fn electron_hall_parameter(ne: f64, te: f64, z: f64, b: f64, neutral_cross_section: f64) -> (f64, f64) {
+    let ions = electron_collision_time(ne, te / KELVIN_PER_EV, z.max(1.0));
+    let neutrals = ne * electron_neutral_rate(te, z, neutral_cross_section);
+    let tau = if neutrals > 0.0 { 1.0 / (1.0 / ions + neutrals) } else { ions };
     (tau, ELEMENTARY_CHARGE * b.abs() * tau / ELECTRON_MASS)
 }
 
 /// Braginskii's κ⊥ (W/(m K)) at electron density `ne` (m⁻³), temperature `te` (K),
-/// charge `z` and field `b` (T).
-pub fn braginskii_perpendicular(ne: f64, te: f64, z: f64, b: f64) -> f64 {
-    let (tau, x) = electron_hall_parameter(ne, te, z, b);
+/// mean charge `z`, field `b` (T) and electron–neutral cross-section (m²).
+pub fn braginskii_perpendicular(ne: f64, te: f64, z: f64, b: f64, neutral_cross_section: f64) -> f64 {
+    let (tau, x) = electron_hall_parameter(ne, te, z, b, neutral_cross_section);
     ne * BOLTZMANN * BOLTZMANN * te * tau / ELECTRON_MASS * Electrons::at_charge(z).conductivity(x)
 }
 
@@ -94,13 +122,18 @@ impl Conductivity {
     }
 
     /// κ (W/(m K)) at density `rho` (kg/m³), electron temperature `te` (K) and field `b`
-    /// (T) of a plasma of ions `plasma` (which a constant conductivity does not read).
-    pub fn at(&self, rho: f64, te: f64, b: f64, plasma: &Plasma) -> f64 {
+    /// (T) of a plasma of ions `plasma` with electron–neutral cross-section
+    /// `neutral_cross_section` (m²; neither read by a constant conductivity).
+    pub fn at(&self, rho: f64, te: f64, b: f64, plasma: &Plasma, neutral_cross_section: f64) -> f64 {
         match *self {
             Conductivity::Constant { value } => value,
-            Conductivity::Braginskii => {
-                braginskii_perpendicular(plasma.electron_density(rho), te.max(1.0), plasma.ion_charge(), b)
-            }
+            Conductivity::Braginskii => braginskii_perpendicular(
+                plasma.electron_density(rho),
+                te.max(1.0),
+                plasma.charge,
+                b,
+                neutral_cross_section,
+            ),
         }
     }
 
@@ -129,12 +162,13 @@ mod tests {
         let (ne, te) = (1e25, 100.0 * KELVIN_PER_EV);
         let tau = electron_collision_time(ne, 100.0, 1.0);
         let free = ne * BOLTZMANN * BOLTZMANN * te * tau / ELECTRON_MASS;
-        assert!((braginskii_perpendicular(ne, te, 1.0, 0.0) / (3.1616 * free) - 1.0).abs() < 1e-3);
+        assert!((braginskii_perpendicular(ne, te, 1.0, 0.0, 0.0) / (3.1616 * free) - 1.0).abs() < 1e-3);
         let b = 1e3;
         let omega = ELEMENTARY_CHARGE * b / ELECTRON_MASS;
         let strong = 4.664 * free / (omega * tau).powi(2);
-        assert!((braginskii_perpendicular(ne, te, 1.0, b) / strong - 1.0).abs() < 0.01);
-        let k: Vec<f64> = [0.0, 1.0, 10.0, 100.0].iter().map(|&b| braginskii_perpendicular(ne, te, 1.0, b)).collect();
+        assert!((braginskii_perpendicular(ne, te, 1.0, b, 0.0) / strong - 1.0).abs() < 0.01);
+        let k: Vec<f64> =
+            [0.0, 1.0, 10.0, 100.0].iter().map(|&b| braginskii_perpendicular(ne, te, 1.0, b, 0.0)).collect();
         assert!(k.windows(2).all(|w| w[1] < w[0]), "{k:?}");
     }
 
@@ -157,8 +191,32 @@ mod tests {
         let omega = ELEMENTARY_CHARGE * b / PROTON_MASS;
         let strong = 2.0 * free / (omega * tau).powi(2);
         assert!((braginskii_ion_perpendicular(ni, ti, 1.0, PROTON_MASS, b) / strong - 1.0).abs() < 0.01);
-        let ratio = k0 / braginskii_perpendicular(ni, ti, 1.0, 0.0);
+        let ratio = k0 / braginskii_perpendicular(ni, ti, 1.0, 0.0, 0.0);
         assert!((0.035..0.047).contains(&ratio), "ions over electrons {ratio}");
+    }
+
+    /// A partly ionised gas (Z = 0.1): its electrons collide with singly charged ions
+    /// (τ_ei as at Z = 1 for the same n_e) and with the neutrals, `1/τ = 1/τ_ei + ν_en`,
+    /// ν_en = 9 n_e σ v̄_e; and the resistivity's drag is `m_e ν_en/(n_e e²)` of the same
+    /// ν_en.
+    #[test]
+    fn neutrals_shorten_the_electrons_collision_time_as_they_raise_the_resistivity() {
+        let (ne, te, sigma) = (1e20, KELVIN_PER_EV, 1e-19);
+        let ions = electron_collision_time(ne, 1.0, 1.0);
+        assert_eq!(electron_hall_parameter(ne, te, 0.1, 0.0, 0.0).0, ions);
+        let mean_speed = (8.0 * BOLTZMANN * te / (std::f64::consts::PI * ELECTRON_MASS)).sqrt();
+        let nu = 9.0 * ne * sigma * mean_speed;
+        let (tau, x) = electron_hall_parameter(ne, te, 0.1, 2.0, sigma);
+        assert!((tau * (1.0 / ions + nu) - 1.0).abs() < 1e-12, "{tau} against {}", 1.0 / (1.0 / ions + nu));
+        assert!((x / (ELEMENTARY_CHARGE * 2.0 * tau / ELECTRON_MASS) - 1.0).abs() < 1e-12);
+        assert!(nu * ions > 0.01, "the neutrals matter here: ν_en τ_ei = {}", nu * ions);
+        let plasma = Plasma { ion_mass: 3.35e-26, charge: 0.1 };
+        let rho = ne * plasma.ion_mass / plasma.charge;
+        let eta =
+            |sigma: f64| crate::resistivity::Resistivity::Spitzer { coulomb_log: None, neutral_cross_section: sigma };
+        let drag = eta(sigma).at(rho, te, &plasma) - eta(0.0).at(rho, te, &plasma);
+        let expected = ELECTRON_MASS * nu / (ne * ELEMENTARY_CHARGE * ELEMENTARY_CHARGE);
+        assert!((drag / expected - 1.0).abs() < 1e-9, "{drag} against {expected}");
     }
 
     /// NRL: τ_e = 3.44 × 10⁵ T^{3/2}/(n lnΛ) s; 1 keV, 10¹⁴ cm⁻³, lnΛ = 14.8: 7.4 µs.

@@ -310,6 +310,16 @@ impl Mhd {
         self.plasma.unwrap_or(Plasma { ion_mass: 1.0, charge: 1.0 })
     }
 
+    /// The electron–neutral momentum-transfer cross-section (m²) the Spitzer
+    /// resistivity names, 0 otherwise: it shortens the electrons' collision time for
+    /// the conduction and the thermoelectric coefficients too.
+    pub fn neutral_cross_section(&self) -> f64 {
+        match self.resistivity {
+            Some(Resistivity::Spitzer { neutral_cross_section, .. }) => neutral_cross_section,
+            _ => 0.0,
+        }
+    }
+
     /// Whether the models need each gas's temperature (and so its specific heat).
     pub fn needs_temperature(&self) -> bool {
         self.two_temperature

@@ -129,13 +129,8 @@ impl Resistivity {
                 let te = te.max(1.0);
                 let te_ev = te / KELVIN_PER_EV;
                 let l = fixed.unwrap_or_else(|| coulomb_log(plasma.electron_density(rho), te_ev, zi));
-                let neutral = if z < 1.0 && neutral_cross_section > 0.0 {
-                    let mean_speed = (8.0 * BOLTZMANN * te / (std::f64::consts::PI * ELECTRON_MASS)).sqrt();
-                    ELECTRON_MASS * (1.0 - z) / z * neutral_cross_section * mean_speed
-                        / (ELEMENTARY_CHARGE * ELEMENTARY_CHARGE)
-                } else {
-                    0.0
-                };
+                let neutral = ELECTRON_MASS * crate::conductivity::electron_neutral_rate(te, z, neutral_cross_section)
+                    / (ELEMENTARY_CHARGE * ELEMENTARY_CHARGE);
                 spitzer(zi, l, te_ev) + neutral
             }
         }

@@ -995,7 +995,7 @@ impl Simulation {
         let Some(mhd) = &self.mhd else { return Ok(()) };
         let model = if carrier == Carrier::Ions { &mhd.ion_conduction } else { &mhd.conduction };
         let Some(model) = model.clone() else { return Ok(()) };
-        let (plasma, wall_temperature) = (mhd.ions(), mhd.wall_temperature);
+        let (plasma, wall_temperature, neutrals) = (mhd.ions(), mhd.wall_temperature, mhd.neutral_cross_section());
         self.carrier_temperatures(carrier);
         let p = &self.particles;
         let Workspace { conducted, capacity, kappa, conducting, conduction, points, cells, specific, .. } =
@@ -1006,7 +1006,7 @@ impl Simulation {
             match (conducting[i], carrier) {
                 (false, _) => 0.0,
                 (true, Carrier::Ions) => model.of_ions(p.rho[i], conducted[i], p.bphi[i], &ions),
-                (true, _) => model.at(p.rho[i], conducted[i], p.bphi[i], &ions),
+                (true, _) => model.at(p.rho[i], conducted[i], p.bphi[i], &ions, neutrals),
             }
         }));
         let step = conduction::Step {
@@ -1304,6 +1304,7 @@ impl Simulation {
     /// ([`crate::physics::thermoelectric`]): the electrons get the field's energy it
     /// gives up.
     fn thermoelectric(&mut self, dt: f64, plasma: &Plasma) {
+        let neutrals = self.mhd.as_ref().map_or(0.0, Mhd::neutral_cross_section);
         let (p, w, mats) = (&mut self.particles, &mut self.work, &self.materials);
         let gas = &w.gas;
         w.electron_capacity.clear();
@@ -1320,6 +1321,7 @@ impl Simulation {
             charge: &p.charge,
             field: &p.bphi,
             capacity: &w.electron_capacity,
+            neutral_cross_section: neutrals,
             dt,
         };
         let report = w.thermoelectric.step(&step, &mut p.flux, &mut w.electron_gain);

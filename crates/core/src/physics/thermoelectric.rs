@@ -66,6 +66,9 @@ pub struct Step<'a> {
     pub field: &'a [f64],
     /// Each particle's electrons' heat capacity (J/K; J/(K m) planar).
     pub capacity: &'a [f64],
+    /// Electron–neutral cross-section (m²) where the gas is partly ionised
+    /// ([`crate::conductivity::electron_hall_parameter`]).
+    pub neutral_cross_section: f64,
     pub dt: f64,
 }
 
@@ -148,7 +151,8 @@ impl Thermoelectric {
             if !s.at.taking_part[i] || s.ne[i] <= 0.0 {
                 return Coefficients::default();
             }
-            let (tau, x) = electron_hall_parameter(s.ne[i], s.te[i].max(1.0), s.charge[i], s.field[i]);
+            let (tau, x) =
+                electron_hall_parameter(s.ne[i], s.te[i].max(1.0), s.charge[i], s.field[i], s.neutral_cross_section);
             let e = Electrons::at_charge(s.charge[i]);
             let over_x = e.thermal_force_cross_over_x(x);
             Coefficients {
