@@ -10,7 +10,8 @@ fn main() {
             .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
     };
     let commit = match git(&["rev-parse", "--short=12", "HEAD"]) {
-        Some(hash) => match git(&["status", "--porcelain", "--untracked-files=no"]) {
+        // Without the optional lock `git status` leaves the index alone (which is watched).
+        Some(hash) => match git(&["--no-optional-locks", "status", "--porcelain", "--untracked-files=no"]) {
             Some(changes) if !changes.is_empty() => format!("{hash}-modified"),
             _ => hash,
         },

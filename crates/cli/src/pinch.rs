@@ -327,9 +327,11 @@ fn mass_radius(sim: &Simulation, band: Option<(f64, f64)>, sorted: &mut Vec<(f64
 /// column (R0 its outer radius at the start, ρ0 its mean density, the run's current):
 /// `hefp run` writes it as `pinch_radius.csv` and `pinch_radius.png` for an
 /// axisymmetric scenario driven by a current. Three radii: the outer one (as
-/// [`implosion`]'s: the mean radius of the outermost particles, within a spacing of
-/// the largest, plus half a spacing), and the radius inside which 90 % of the mass lies,
-/// of the whole column and of its middle tenth in z (where the gallery's necks are). A
+/// [`implosion`]'s: the mass-weighted mean radius of the particles within a spacing of
+/// the outermost, plus half a spacing; the spacing here the particles' median at the
+/// start), and the radius inside which 90 % of the mass lies,
+/// of the whole column and of its middle tenth in z (where the gallery's necks are; at
+/// least a spacing either side of mid-height). A
 /// blown-off layer carries the outer radius out with it; the mass radii follow the
 /// shell.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -368,7 +370,7 @@ impl RadiusTrack {
             rho0,
             spacing,
             mid: 0.5 * (y0 + y1),
-            half_band: 0.05 * (y1 - y0),
+            half_band: (0.05 * (y1 - y0)).max(spacing),
             csv: RADIUS_HEADER.to_string(),
             sorted: Vec::new(),
         };

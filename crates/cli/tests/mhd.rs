@@ -58,11 +58,15 @@ fn a_run_tracks_the_pinch_radius_beside_the_snowplow() {
     let dir = run::new_run_dir(parent.path(), "column").expect("dir");
     let sim = scenario.build().unwrap_or_else(|e| panic!("{e}"));
     let current = sim.mhd.as_ref().and_then(|m| m.current.clone()).expect("a current");
-    run::run(Start::Fresh(sim), &plan, &dir, Verbosity::Quiet).unwrap_or_else(|e| panic!("{e}"));
+    let summary = run::run(Start::Fresh(sim), &plan, &dir, Verbosity::Quiet).unwrap_or_else(|e| panic!("{e}"));
     assert!(dir.join("pinch_radius.png").exists());
     let csv = std::fs::read_to_string(dir.join("pinch_radius.csv")).expect("pinch_radius.csv");
     let rows: Vec<Vec<f64>> =
         csv.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().expect("a number")).collect()).collect();
+    // One row at the start and one per step, in time, every radius a length.
+    assert_eq!(rows.len() as u64, summary.steps + 1);
+    assert!(rows.windows(2).all(|w| w[1][0] > w[0][0]), "times out of order");
+    assert!(rows.iter().all(|r| r.len() == 4 && r[1..].iter().all(|v| v.is_finite() && *v > 0.0)), "a radius missing");
     let r0 = rows[0][1];
     assert!((r0 - 0.025).abs() < 1e-12, "R0 {r0}");
     let sheet = hefp_exact::snowplow::trajectory(0.1, r0, |t| current.at(t), 0.01 * r0, 0.9e-6, 20_000);
@@ -373,8 +377,8 @@ fn the_ions_viscosity_damps_a_shear_and_a_compression_at_their_exact_rates() {
 /// stable at any step: one step to e^(−½) at 40 across (ν Δt/h² = 15) damps the mode by
 /// the scheme's own factor `(1 − c)/(1 + a)`, `a = (ν Δt/h²)(2 − 2 cos kh)` the implicit
 /// Laplacian's and `c = (ν Δt/3h²) sin² kh` the explicit central gradient of the central
-/// divergence (0.6371 against the exact 0.6065), within 0.2 % (measured 0.06 %, the
-/// hydrodynamics' part), and keeps the energy.
+/// divergence (0.63747 against the exact 0.6065), within 10⁻⁶ (measured 8e-9, the
+/// hydrodynamics' part at 1 Pa), and keeps the energy.
 #[test]
 fn the_compressive_viscosity_is_stable_at_a_step_fifteen_times_the_explicit_limit() {
     let r = pinch::viscous_decay(40, false, pinch::ViscousMode::Compression, 1).unwrap_or_else(|e| panic!("{e}"));
@@ -384,7 +388,7 @@ fn the_compressive_viscosity_is_stable_at_a_step_fifteen_times_the_explicit_limi
     let number = 0.375 / (kh * kh);
     let (a, c) = (number * (2.0 - 2.0 * kh.cos()), number / 3.0 * kh.sin().powi(2));
     let scheme = (1.0 - c) / (1.0 + a);
-    assert!((r.ratio / scheme - 1.0).abs() < 2e-3, "one step damped by {} against the scheme's {scheme}", r.ratio);
+    assert!((r.ratio / scheme - 1.0).abs() < 1e-6, "one step damped by {} against the scheme's {scheme}", r.ratio);
     assert!(r.energy_change.abs() < 1e-10, "energy changed by {:e} of the heat", r.energy_change);
 }
 

@@ -937,8 +937,8 @@ impl Simulation {
     }
 
     /// The ions' viscosity over the step on the cells at its end
-    /// ([`crate::physics::viscosity`], backward Euler): the kinetic energy it takes is
-    /// the ions' heat.
+    /// ([`crate::physics::viscosity`]: the compressive part explicit, then the
+    /// Laplacian by backward Euler): the kinetic energy it takes is the ions' heat.
     fn viscous(&mut self, dt: f64) -> Result<(), SimError> {
         let Some(mhd) = &self.mhd else { return Ok(()) };
         let Some(model) = mhd.ion_viscosity.clone() else { return Ok(()) };

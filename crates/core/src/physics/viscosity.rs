@@ -39,10 +39,13 @@
 //! ```
 //!
 //! (`c_f` the face's coupling), so the total energy is conserved to the solver's
-//! tolerance; the heat is the ions'. No stress crosses a free surface (traction free),
-//! a wall (the electrodes' zero tangential stress, seed (85); the compressive part's
-//! normal stress does, against the wall's mirror), the axis (its mirror is the ring
-//! term's) or into a solid.
+//! tolerance; the heat is the ions'. The last term, the push's own kinetic energy, is
+//! second order in Δt and can make one particle's heat negative at a large step; the
+//! sum is exact. No stress crosses a free surface (traction free), the axis (its mirror
+//! is the ring term's) or into a solid. At a wall the Laplacian passes none: right for
+//! the electrodes' zero tangential stress (seed (85)), while the normal viscous stress
+//! on them is left out; the compressive part's normal stress does cross, against the
+//! wall's mirror.
 
 use super::implicit::{across, harmonic, Across, NotConverged, System};
 use super::points::Points;
