@@ -1888,6 +1888,60 @@ pub fn viscous_decay(
     })
 }
 
+#[derive(Clone, Debug)]
+pub struct RadialViscosityResult {
+    pub per_radius: usize,
+    /// `Σ m |a − a_exact| / Σ m a_exact` of the viscosity's acceleration over
+    /// 0.2 R < r < 0.6 R.
+    pub l1: f64,
+    /// Change of the total energy over the kinetic energy the viscosity took.
+    pub energy_change: f64,
+}
+
+/// The ions' viscosity on a radial flow in RZ, where its hoop terms act: `u = α r²`
+/// (V = 1 m/s at R = 1 cm), μ = 1 Pa s, ρ = 1 kg/m³ at 1 Pa, in a column inside a wall,
+/// periodic over R in z. `∇·(2μS) = μ (u'' + u'/r − u/r²) + (μ/3) ∂(u' + u/r)/∂r
+/// = 3μα + μα`: a uniform acceleration `4μα/ρ` (the compressive part a quarter of it,
+/// through the ring terms of its divergence and its force). Measured over one step of
+/// 10⁻² h²ρ/μ, against the run without the viscosity.
+pub fn radial_viscosity(per_radius: usize) -> Result<RadialViscosityResult> {
+    let (l, rho, mu, speed) = (0.01f64, 1.0f64, 1.0f64, 1.0f64);
+    let alpha = speed / (l * l);
+    let s = l / per_radius as f64;
+    let dt = 1e-2 * s * s * rho / mu;
+    let run = |viscous: bool| -> Result<(Simulation, f64, f64)> {
+        let head = head("radial_viscosity", "axisymmetric", dt, (0.0, l, l), &["axis", "wall"], "periodic");
+        let mhd =
+            if viscous { format!("ion_viscosity = {{ type = \"constant\", value = {mu} }}") } else { String::new() };
+        let text = head + &gas_body(&mhd, "gas", 1.4, "", [l, l], s, &format!("density = {rho}, pressure = 1.0"));
+        let mut sim = build(&text, "radial_viscosity.toml")?;
+        for i in 0..sim.particles.len() {
+            sim.particles.vx[i] = alpha * sim.particles.x[i].powi(2);
+        }
+        let start = sim.totals();
+        run_steps(&mut sim, dt).map_err(|e| anyhow!("radial viscosity: {e}"))?;
+        Ok((sim, start.energy(), start.kinetic))
+    };
+    let (with, energy0, kinetic0) = run(true)?;
+    let (without, _, _) = run(false)?;
+    let exact = 4.0 * mu * alpha / rho;
+    let (p, q) = (&with.particles, &without.particles);
+    let (mut num, mut den) = (0.0, 0.0);
+    for i in 0..p.len() {
+        assert_eq!(p.id[i], q.id[i], "the two runs keep their particles in step");
+        if p.x[i] > 0.2 * l && p.x[i] < 0.6 * l {
+            num += p.mass[i] * ((p.vx[i] - q.vx[i]) / with.time - exact).abs();
+            den += p.mass[i] * exact;
+        }
+    }
+    let end = with.totals();
+    Ok(RadialViscosityResult {
+        per_radius,
+        l1: num / den,
+        energy_change: (end.energy() - energy0) / (kinetic0 - end.kinetic),
+    })
+}
+
 /// The Hall term across a density gradient: a planar box (walls at x = 0 and L = 1 cm,
 /// periodic in y), n_e = 10²⁴ (1 + x/L) m⁻³, Z = 1, cold, `B_z = B0 (1 + ½ sin(2πy/L))`,
 /// B0 = 1 T, for 10 ns (the term changes the field by 0.2 %; the plasma moves 0.4 µm).

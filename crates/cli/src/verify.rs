@@ -31,6 +31,27 @@ fn chart(path: &Path, title: &str, x: &str, y: &str, series: &[lineplot::Series]
     lineplot::render_lines(path, title, x, y, series, false).map_err(|e| anyhow!("{e}"))
 }
 
+/// Rows `| n | L1 | energy change |` at 10, 20 and 40 across from `run(n)`'s
+/// `(L1, energy change)`, the L1 in per cent to `digits` places; whether the L1 at `at`
+/// across is within `bound`.
+fn l1_rows(
+    md: &mut String,
+    at: usize,
+    bound: f64,
+    digits: usize,
+    run: impl Fn(usize) -> Result<(f64, f64)>,
+) -> Result<bool> {
+    let mut ok = true;
+    for n in [10, 20, 40] {
+        let (l1, energy) = run(n)?;
+        if n == at {
+            ok &= l1 < bound;
+        }
+        writeln!(md, "| {n} | {:.digits$} % | {energy:.1e} |", 100.0 * l1)?;
+    }
+    Ok(ok)
+}
+
 fn pass(ok: bool) -> &'static str {
     if ok {
         "pass"
@@ -1190,14 +1211,7 @@ fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
     }
     writeln!(md, "\nTarget at 40 across: {}\n", pass(ok))?;
     writeln!(md, "## The Hall term across a density gradient (planar, walls at 0 and L = 1 cm, periodic in y, n_e = 10²⁴ (1 + x/L) m⁻³, B = (1 + ½ sin 2πy/L) T; 10 ns)\n\nExact: ∂B/∂t = [∇(1/(e n_e)) × ∇(B²/2μ0)]_z. L1 over 0.2 L < x < 0.8 L. Target: within 2 % at 40 across (the test suite's bound).\n\n| particles across L | L1 of ∂B/∂t | energy change |\n|---:|---:|---:|")?;
-    let mut ok = true;
-    for n in [10, 20, 40] {
-        let r = crate::pinch::hall_gradient(n)?;
-        if n == 40 {
-            ok &= r.l1 < 0.02;
-        }
-        writeln!(md, "| {n} | {:.2} % | {:.1e} |", 100.0 * r.l1, r.energy_change)?;
-    }
+    let ok = l1_rows(md, 40, 0.02, 2, |n| crate::pinch::hall_gradient(n).map(|r| (r.l1, r.energy_change)))?;
     writeln!(md, "\nTarget at 40 across: {}\n", pass(ok))?;
     writeln!(md, "## The ions' viscosity damping a shear and a compression (μ = 1 Pa s, ρ = 1 kg/m³; to e^(−½) in 100 steps)\n\nShear: planar v_y = V sin(kx), periodic; RZ v_z = V J0(kr) inside a wall at kR = 3.8317; exact exp(−ν k² t). Compression (the compressive part (μ/3)∇(∇·w) too, at 1 Pa): planar v_x = V sin(kx); RZ v_z = V sin(kz) in the same column; exact exp(−(4/3) ν k² t). Measured: the projection on the mode over that of the run without the viscosity. Target: within 1 % at 20 across (the test suite's bound).\n\n| mode | geometry | particles across | amplitude / exact − 1 | energy change |\n|---|---|---:|---:|---:|")?;
     let mut ok = true;
@@ -1219,6 +1233,9 @@ fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
             }
         }
     }
+    writeln!(md, "\nTarget at 20 across: {}\n", pass(ok))?;
+    writeln!(md, "## The ions' viscosity on a radial flow in RZ (u = α r², V = 1 m/s at R = 1 cm, inside a wall; one step of 10⁻² h²ρ/μ)\n\nExact: the uniform acceleration 4μα/ρ (the Laplacian's 3μα and the compressive part's μα, through their hoop terms). L1 over 0.2 R < r < 0.6 R. Target: within 1 % at 20 across (the test suite's bound).\n\n| particles across R | L1 of the acceleration | energy change |\n|---:|---:|---:|")?;
+    let ok = l1_rows(md, 20, 0.01, 3, |n| crate::pinch::radial_viscosity(n).map(|r| (r.l1, r.energy_change)))?;
     writeln!(md, "\nTarget at 20 across: {}\n", pass(ok))?;
     writeln!(md, "## Two-temperature relaxation (neon, ρ = 0.1 kg/m³, Z = 8, T_e = 100 eV and T_i = 10 eV at the start, at rest; 3 ns)\n\nAgainst the exchange ODE by RK4 in 10⁵ steps. Stiffness: the largest (1 + Z) ν Δt of the steps. Target: within 0.5 % (the test suite's bound).\n\n| spacing, µm | steps | (1 + Z) ν Δt | worst |T/T_ode − 1| | T_e, T_i at 3 ns, eV | energy change |\n|---:|---:|---:|---:|---:|---:|")?;
     let mut ok = true;

@@ -373,6 +373,18 @@ fn the_ions_viscosity_damps_a_shear_and_a_compression_at_their_exact_rates() {
     }
 }
 
+/// The viscosity's hoop terms: a radial flow `u = α r²` in RZ accelerates uniformly at
+/// `4μα/ρ` (the Laplacian's `u'' + u'/r − u/r²` and the compressive part's
+/// `(1/3) ∂(u' + u/r)/∂r`): L1 within 1 % at 20 across (measured 0.090 %; 0.37 % at 10,
+/// 0.022 % at 40; without the ring term of the compressive part's divergence, 8.4 %),
+/// and the energy to 1e-9 of the kinetic energy taken (measured 1e-11).
+#[test]
+fn the_ions_viscosity_accelerates_a_radial_flow_as_its_hoop_terms_say() {
+    let r = pinch::radial_viscosity(20).unwrap_or_else(|e| panic!("{e}"));
+    assert!(r.l1 < 0.01, "acceleration off by {} (L1)", r.l1);
+    assert!(r.energy_change.abs() < 1e-9, "energy changed by {:e} of the heat", r.energy_change);
+}
+
 /// The compressive part is explicit beside the implicit Laplacian, and the pair is
 /// stable at any step: one step to e^(−½) at 40 across (ν Δt/h² = 15) damps the mode by
 /// the scheme's own factor `(1 − c)/(1 + a)`, `a = (ν Δt/h²)(2 − 2 cos kh)` the implicit
