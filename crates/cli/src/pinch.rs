@@ -1800,6 +1800,17 @@ fn bessel_j0(x: f64) -> f64 {
     sum
 }
 
+/// `J1(x)`, by its power series (|x| < 5).
+fn bessel_j1(x: f64) -> f64 {
+    let q = -0.25 * x * x;
+    let (mut term, mut sum) = (0.5 * x, 0.5 * x);
+    for k in 1..60 {
+        term *= q / (k * (k + 1)) as f64;
+        sum += term;
+    }
+    sum
+}
+
 /// The velocity mode the ions' viscosity damps in [`viscous_decay`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ViscousMode {
@@ -1810,13 +1821,17 @@ pub enum ViscousMode {
     /// Along the wave: planar `v_x = V sin(kx)`; RZ `v_z = V sin(kz)` in the same
     /// column, k = 2π/L. `∇·(2μS) = (4/3) μ ∂²w/∂x²`: decays as `exp(−(4/3) ν k² t)`.
     Compression,
+    /// RZ only: radial, `u = V J1(kr)` in the column, `kR = 3.8317` (J1(kR) = 0: the
+    /// wall holds u at zero), through the hoop terms and the wall's normal stress:
+    /// `∇·(2μS) = −(4/3) μ k² u`, decaying as `exp(−(4/3) ν k² t)`.
+    Radial,
 }
 
 /// The ions' viscosity damping a velocity mode: with a constant μ = 1 Pa s in a gas at
 /// rest (ρ = 1 kg/m³, γ = 1.4), to e^(−½) in `steps` samples (and steps, unless the
 /// sound's Courant limit takes more), in a box of L = 1 cm (planar)
 /// or a column of R = 1 cm and 1 cm in z (`axisymmetric`). V = 1 m/s. The shear's gas is
-/// at 10⁵ Pa (Mach 0.003); the compression's at 1 Pa, so that sound (c k = 740 s⁻¹)
+/// at 10⁵ Pa (Mach 0.003); the compression's and the radial mode's at 1 Pa, so that sound (c k = 740 s⁻¹)
 /// does not move it in the run's 1 µs. The amplitude is the velocity's projection on
 /// the mode; the hydrodynamics' own damping is taken out with the run without the
 /// viscosity.
@@ -1827,8 +1842,8 @@ pub fn viscous_decay(
     steps: usize,
 ) -> Result<ViscousDecayResult> {
     let (l, rho, mu, speed) = (0.01f64, 1.0f64, 1.0f64, 1.0f64);
-    let compression = mode == ViscousMode::Compression;
-    let k = if axisymmetric && !compression { 3.831_705_970_207_512 / l } else { 2.0 * PI / l };
+    let compression = mode != ViscousMode::Shear;
+    let k = if axisymmetric && mode != ViscousMode::Compression { 3.831_705_970_207_512 / l } else { 2.0 * PI / l };
     let rate = if compression { 4.0 / 3.0 } else { 1.0 } * mu / rho * k * k;
     let end = 0.5 / rate;
     let s = l / per_length as f64;
@@ -1838,8 +1853,9 @@ pub fn viscous_decay(
         (ViscousMode::Shear, true) => bessel_j0(k * x),
         (ViscousMode::Shear, false) | (ViscousMode::Compression, false) => (k * x).sin(),
         (ViscousMode::Compression, true) => (k * y).sin(),
+        (ViscousMode::Radial, _) => bessel_j1(k * x),
     };
-    let along_x = compression && !axisymmetric;
+    let along_x = mode == ViscousMode::Radial || (compression && !axisymmetric);
     let run = |viscous: bool| -> Result<(Simulation, f64, f64)> {
         let head = if axisymmetric {
             head("viscous_decay", "axisymmetric", end, (0.0, l, l), &["axis", "wall"], "periodic")

@@ -1213,10 +1213,11 @@ fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
     writeln!(md, "## The Hall term across a density gradient (planar, walls at 0 and L = 1 cm, periodic in y, n_e = 10²⁴ (1 + x/L) m⁻³, B = (1 + ½ sin 2πy/L) T; 10 ns)\n\nExact: ∂B/∂t = [∇(1/(e n_e)) × ∇(B²/2μ0)]_z. L1 over 0.2 L < x < 0.8 L. Target: within 2 % at 40 across (the test suite's bound).\n\n| particles across L | L1 of ∂B/∂t | energy change |\n|---:|---:|---:|")?;
     let ok = l1_rows(md, 40, 0.02, 2, |n| crate::pinch::hall_gradient(n).map(|r| (r.l1, r.energy_change)))?;
     writeln!(md, "\nTarget at 40 across: {}\n", pass(ok))?;
-    writeln!(md, "## The ions' viscosity damping a shear and a compression (μ = 1 Pa s, ρ = 1 kg/m³; to e^(−½) in 100 steps)\n\nShear: planar v_y = V sin(kx), periodic; RZ v_z = V J0(kr) inside a wall at kR = 3.8317; exact exp(−ν k² t). Compression (the compressive part (μ/3)∇(∇·w) too, at 1 Pa): planar v_x = V sin(kx); RZ v_z = V sin(kz) in the same column; exact exp(−(4/3) ν k² t). Measured: the projection on the mode over that of the run without the viscosity. Target: within 1 % at 20 across (the test suite's bound).\n\n| mode | geometry | particles across | amplitude / exact − 1 | energy change |\n|---|---|---:|---:|---:|")?;
+    writeln!(md, "## The ions' viscosity damping a shear and a compression (μ = 1 Pa s, ρ = 1 kg/m³; to e^(−½) in 100 steps)\n\nShear: planar v_y = V sin(kx), periodic; RZ v_z = V J0(kr) inside a wall at kR = 3.8317; exact exp(−ν k² t). Compression (the compressive part (μ/3)∇(∇·w) too, at 1 Pa): planar v_x = V sin(kx); RZ v_z = V sin(kz) in the same column; exact exp(−(4/3) ν k² t). Radial (RZ, at 1 Pa): u = V J1(kr) in the column, kR = 3.8317 where J1 = 0 (the wall's normal stress, the hoop terms); exact exp(−(4/3) ν k² t). Measured: the projection on the mode over that of the run without the viscosity. Target: within 1 % at 20 across (the test suite's bound).\n\n| mode | geometry | particles across | amplitude / exact − 1 | energy change |\n|---|---|---:|---:|---:|")?;
     let mut ok = true;
-    for mode in [crate::pinch::ViscousMode::Shear, crate::pinch::ViscousMode::Compression] {
-        for rz in [false, true] {
+    use crate::pinch::ViscousMode::{Compression, Radial, Shear};
+    for mode in [Shear, Compression, Radial] {
+        for rz in [false, true].into_iter().filter(|&rz| rz || mode != Radial) {
             for n in [10, 20, 40] {
                 let r = crate::pinch::viscous_decay(n, rz, mode, 100)?;
                 if n == 20 {
@@ -1226,7 +1227,11 @@ fn mhd(md: &mut String, out: &Path, scale: usize) -> Result<()> {
                 writeln!(
                     md,
                     "| {} | {name} | {n} | {:+.2} % | {:.1e} |",
-                    if mode == crate::pinch::ViscousMode::Shear { "shear" } else { "compression" },
+                    match mode {
+                        Shear => "shear",
+                        Compression => "compression",
+                        Radial => "radial",
+                    },
                     100.0 * (r.ratio / r.exact - 1.0),
                     r.energy_change
                 )?;

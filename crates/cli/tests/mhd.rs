@@ -361,11 +361,14 @@ fn the_hall_term_radiation_and_viscosity_give_the_same_bits_on_one_and_two_threa
 /// With its compressive part a velocity along the wave, planar `v_x = V sin(kx)` and in
 /// RZ `v_z = V sin(kz)`, decays as `exp(−(4/3) ν k² t)` within 1 % at 20 across
 /// (measured +0.78 % in both; +2.88 % at 10, +0.24 % at 40), its energy to round-off
-/// (1e-10; measured 5e-14).
+/// (1e-10; measured 5e-14); and a radial `u = V J1(kr)` in RZ inside a wall at J1's
+/// zero, through the hoop terms and the wall's normal stress, within 1 % too (measured
+/// +0.21 %; +0.67 % at 10, +0.10 % at 40; +8.0 % at 20 when the wall passed no stress).
 #[test]
 fn the_ions_viscosity_damps_a_shear_and_a_compression_at_their_exact_rates() {
-    for (mode, energy) in [(pinch::ViscousMode::Shear, 1e-6), (pinch::ViscousMode::Compression, 1e-10)] {
-        for rz in [false, true] {
+    use pinch::ViscousMode::{Compression, Radial, Shear};
+    for (mode, energy) in [(Shear, 1e-6), (Compression, 1e-10), (Radial, 1e-10)] {
+        for rz in [false, true].into_iter().filter(|&rz| rz || mode != Radial) {
             let r = pinch::viscous_decay(20, rz, mode, 100).unwrap_or_else(|e| panic!("{e}"));
             assert!((r.ratio / r.exact - 1.0).abs() < 0.01, "{mode:?}, rz {rz}: decay {} against {}", r.ratio, r.exact);
             assert!(r.energy_change.abs() < energy, "{mode:?}, rz {rz}: energy changed by {:e}", r.energy_change);

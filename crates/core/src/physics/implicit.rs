@@ -3,8 +3,9 @@
 //! face, solved by conjugate gradients with a Jacobi preconditioner
 //! ([`super::induction`], [`super::conduction`]).
 //!
-//! A row i is `diag_i x_i − Σ_k c_ik x_{col_ik} = rhs_i`, its couplings `c_ik ≥ 0` in
-//! `MAX_FACES` slots. The sums of the iteration are taken in fixed chunks and added in
+//! A row i is `diag_i x_i − Σ_k c_ik x_{col_ik} = rhs_i`, its couplings in `MAX_FACES`
+//! slots: `c_ik > 0`, or `< 0` to a wall's mirror of an odd component
+//! ([`Row::couple_mirrored`]), with `diag_i ≥ Σ_k |c_ik|`. The sums of the iteration are taken in fixed chunks and added in
 //! order, so the solution has the same bits at any thread count.
 
 use super::points::Points;
@@ -104,9 +105,20 @@ pub struct Row<'a> {
 impl Row<'_> {
     /// Adds the coupling `c` (> 0) to column `j`, and to the diagonal.
     pub fn couple(&mut self, j: usize, c: f64) {
+        self.push(j, c, c);
+    }
+
+    /// Adds the coupling `c` (> 0) to the mirror of column `j` whose value is `−x_j`
+    /// (an odd component across a wall): `c (−x_j − x_i)`, stored as `−c`. The system
+    /// stays symmetric positive-definite (the pair adds `c (x_i + x_j)²`).
+    pub fn couple_mirrored(&mut self, j: usize, c: f64) {
+        self.push(j, -c, c);
+    }
+
+    fn push(&mut self, j: usize, stored: f64, c: f64) {
         let k = *self.count as usize;
         if c > 0.0 && k < MAX_FACES {
-            (self.coupling[k], self.column[k]) = (c, j as u32);
+            (self.coupling[k], self.column[k]) = (stored, j as u32);
             *self.count += 1;
             *self.diag += c;
         }
@@ -148,7 +160,7 @@ impl System {
             });
     }
 
-    /// Row i's couplings `(c, column)`.
+    /// Row i's couplings `(c, column)`, negative to a mirrored column.
     pub fn couplings(&self, i: usize) -> impl Iterator<Item = (f64, usize)> + '_ {
         let row = i * MAX_FACES;
         (0..self.count[i] as usize).map(move |k| (self.coupling[row + k], self.column[row + k] as usize))

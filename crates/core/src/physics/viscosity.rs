@@ -11,7 +11,10 @@
 //! ```
 //!
 //! (`A_f` the face's area, `2π r l` in RZ, μ_f the harmonic mean; the last term the
-//! ring's, `−μ u/r²` of the radial component in RZ).
+//! ring's, `−μ u/r²` of the radial component in RZ). Across a wall `w_j'` is the
+//! mirror's: the component along the wall's normal is odd (`−w_j'`: the wall holds it
+//! at zero and takes its normal stress), the other even (no tangential stress, seed
+//! (85)); a particle's own mirror adds `2c` to the diagonal of its odd component.
 //!
 //! **The compressive part** `(μ/3) ∇(∇·w)` is the gradient of an isotropic stress
 //! `−q`, `q_i = −(μ_i/3) D_i`: explicit, from the step's start velocities `w`, before the
@@ -38,14 +41,12 @@
 //!         + Δt (μ_i/3) D_i² V_i − ½ m_i |w_i* − w_i|²
 //! ```
 //!
-//! (`c_f` the face's coupling), so the total energy is conserved to the solver's
-//! tolerance; the heat is the ions'. The last term, the push's own kinetic energy, is
-//! second order in Δt and can make one particle's heat negative at a large step; the
-//! sum is exact. No stress crosses a free surface (traction free), the axis (its mirror
-//! is the ring term's) or into a solid. At a wall the Laplacian passes none: right for
-//! the electrodes' zero tangential stress (seed (85)), while the normal viscous stress
-//! on them is left out; the compressive part's normal stress does cross, against the
-//! wall's mirror.
+//! (`c_f` the face's coupling, `w_j'` the mirror's across a wall; a wall's own mirror
+//! adds `2c_f u_n'²`), so the total energy is conserved to the solver's tolerance (the
+//! wall does no work: it does not move); the heat is the ions'. The last term, the push's own kinetic energy, is second order
+//! in Δt and can make one particle's heat negative at a large step; the sum is exact.
+//! No stress crosses a free surface (traction free), the axis (its mirror is the ring
+//! term's) or into a solid.
 
 use super::implicit::{across, harmonic, Across, NotConverged, System};
 use super::points::Points;
@@ -100,44 +101,74 @@ impl ViscousStep {
         }));
         compressive_push(s, vx, vy, dilatation, q, pushed);
         let (vx0, vy0) = (&*vx, &*vy);
-        // The same couplings for both components; the ring's on the radial one only.
-        let assemble = |system: &mut System, velocity: &[f64], ring: Option<&[f64]>| {
+        // The same couplings for both components, but across a wall (its mirror images):
+        // the component along the wall's normal is odd there (the wall holds it at zero),
+        // the other even (no tangential stress); the ring's on the radial one only.
+        let assemble = |system: &mut System, velocity: &[f64], component: usize| {
             system.assemble(n, |i, row| {
-                *row.diag = if s.viscous[i] { s.mass[i] + ring.map_or(0.0, |r| r[i]) } else { 1.0 };
+                let ring = if component == 0 { ring[i] } else { 0.0 };
+                *row.diag = if s.viscous[i] { s.mass[i] + ring } else { 1.0 };
                 *row.rhs = if s.viscous[i] { s.mass[i] * velocity[i] } else { velocity[i] };
                 if !s.viscous[i] {
                     return;
                 }
                 let (xi, yi) = (pts.x[i], pts.y[i]);
                 for f in s.cells.faces_of(i) {
-                    if let Across::Particle { source, point } = across(pts, f.neighbour, rz, s.viscous) {
-                        let d = (pts.x[point] - xi).hypot(pts.y[point] - yi);
-                        row.couple(source, s.dt * harmonic(s.mu[i], s.mu[source]) * f.area / d);
+                    let (source, point, sign) = match across(pts, f.neighbour, rz, s.viscous) {
+                        Across::Particle { source, point } => (source, point, 1.0),
+                        Across::Wall { point } => {
+                            let image = &pts.images[point - n];
+                            (image.source as usize, point, image.s[component])
+                        }
+                        Across::Axis | Across::Vacuum | Across::Closed => continue,
+                    };
+                    if !s.viscous[source] {
+                        continue;
+                    }
+                    let d = (pts.x[point] - xi).hypot(pts.y[point] - yi);
+                    let c = s.dt * harmonic(s.mu[i], s.mu[source]) * f.area / d;
+                    match (source == i, sign > 0.0) {
+                        // Its own mirror: an even component passes nothing, an odd
+                        // one `c (−x_i − x_i)`.
+                        (true, true) => {}
+                        (true, false) => *row.diag += 2.0 * c,
+                        (false, true) => row.couple(source, c),
+                        (false, false) => row.couple_mirrored(source, c),
                     }
                 }
             });
         };
-        let [wx, wy] = &*pushed;
-        assemble(system, wx, Some(ring.as_slice()));
-        system.solve(wx)?;
-        u.clear();
-        u.extend_from_slice(system.solution());
-        assemble(system, wy, None);
-        system.solve(wy)?;
-        v.clear();
-        v.extend_from_slice(system.solution());
-        let (u, v, ring, system) = (&*u, &*v, &*ring, &*system);
-        heat.par_iter_mut().enumerate().for_each(|(i, q)| {
-            if !s.viscous[i] {
-                *q = 0.0;
-                return;
+        // Each component's heat: its pairs' `½ |c| (x_i − sgn(c) x_j)²`, the diagonal's
+        // own share (the ring's, a wall's own mirror's) and the jump from `w*`.
+        let heat_of = |system: &System, x: &[f64], start: &[f64], i: usize| {
+            let (mut pairs, mut own) = (0.0, system.diagonal(i) - s.mass[i]);
+            for (c, j) in system.couplings(i) {
+                pairs += c.abs() * (x[i] - c.signum() * x[j]).powi(2);
+                own -= c.abs();
             }
-            let pairs: f64 =
-                system.couplings(i).map(|(c, j)| c * ((u[i] - u[j]).powi(2) + (v[i] - v[j]).powi(2))).sum();
-            let jump = (u[i] - wx[i]).powi(2) + (v[i] - wy[i]).powi(2);
-            let push = (wx[i] - vx0[i]).powi(2) + (wy[i] - vy0[i]).powi(2);
-            let compressive = s.dt * s.mu[i] / 3.0 * dilatation[i] * dilatation[i] / s.cells.volume[i];
-            *q = 0.5 * pairs + ring[i] * u[i] * u[i] + 0.5 * s.mass[i] * (jump - push) + compressive;
+            0.5 * pairs + own * x[i] * x[i] + 0.5 * s.mass[i] * (x[i] - start[i]).powi(2)
+        };
+        let [wx, wy] = &*pushed;
+        heat.fill(0.0);
+        for (component, start, out) in [(0, wx, &mut *u), (1, wy, &mut *v)] {
+            assemble(system, start, component);
+            system.solve(start)?;
+            out.clear();
+            out.extend_from_slice(system.solution());
+            let (x, system) = (&*out, &*system);
+            heat.par_iter_mut().enumerate().for_each(|(i, q)| {
+                if s.viscous[i] {
+                    *q += heat_of(system, x, start, i);
+                }
+            });
+        }
+        let (u, v) = (&*u, &*v);
+        heat.par_iter_mut().enumerate().for_each(|(i, q)| {
+            if s.viscous[i] {
+                let push = (wx[i] - vx0[i]).powi(2) + (wy[i] - vy0[i]).powi(2);
+                let compressive = s.dt * s.mu[i] / 3.0 * dilatation[i] * dilatation[i] / s.cells.volume[i];
+                *q += compressive - 0.5 * s.mass[i] * push;
+            }
         });
         vx[..n].copy_from_slice(u);
         vy[..n].copy_from_slice(v);
