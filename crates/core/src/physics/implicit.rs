@@ -5,8 +5,9 @@
 //!
 //! A row i is `diag_i x_i − Σ_k c_ik x_{col_ik} = rhs_i`, its couplings in `MAX_FACES`
 //! slots: `c_ik > 0`, or `< 0` to a wall's mirror of an odd component
-//! ([`Row::couple_mirrored`]), with `diag_i ≥ Σ_k |c_ik|`. The sums of the iteration are taken in fixed chunks and added in
-//! order, so the solution has the same bits at any thread count.
+//! ([`Row::couple_mirrored`]), with `diag_i ≥ Σ_k |c_ik|`. The sums of the iteration are
+//! taken in fixed chunks and added in order, so the solution has the same bits at any
+//! thread count.
 
 use super::points::Points;
 use crate::cells::{MAX_FACES, VACUUM};

@@ -43,10 +43,10 @@
 //!
 //! (`c_f` the face's coupling, `w_j'` the mirror's across a wall; a wall's own mirror
 //! adds `2c_f u_n'²`), so the total energy is conserved to the solver's tolerance (the
-//! wall does no work: it does not move); the heat is the ions'. The last term, the push's own kinetic energy, is second order
-//! in Δt and can make one particle's heat negative at a large step; the sum is exact.
-//! No stress crosses a free surface (traction free), the axis (its mirror is the ring
-//! term's) or into a solid.
+//! wall does no work: it does not move); the heat is the ions'. The last term, the
+//! push's own kinetic energy, is second order in Δt and can make one particle's heat
+//! negative at a large step; the sum is exact. No stress crosses a free surface
+//! (traction free), the axis (its mirror is the ring term's) or into a solid.
 
 use super::implicit::{across, harmonic, Across, NotConverged, System};
 use super::points::Points;
@@ -114,20 +114,10 @@ impl ViscousStep {
                 }
                 let (xi, yi) = (pts.x[i], pts.y[i]);
                 for f in s.cells.faces_of(i) {
-                    let (source, point, sign) = match across(pts, f.neighbour, rz, s.viscous) {
-                        Across::Particle { source, point } => (source, point, 1.0),
-                        Across::Wall { point } => {
-                            let image = &pts.images[point - n];
-                            (image.source as usize, point, image.s[component])
-                        }
-                        Across::Axis | Across::Vacuum | Across::Closed => continue,
-                    };
-                    if !s.viscous[source] {
-                        continue;
-                    }
+                    let Some((source, point, signs)) = partner(s, f.neighbour) else { continue };
                     let d = (pts.x[point] - xi).hypot(pts.y[point] - yi);
                     let c = s.dt * harmonic(s.mu[i], s.mu[source]) * f.area / d;
-                    match (source == i, sign > 0.0) {
+                    match (source == i, signs[component] > 0.0) {
                         // Its own mirror: an even component passes nothing, an odd
                         // one `c (−x_i − x_i)`.
                         (true, true) => {}
@@ -176,6 +166,23 @@ impl ViscousStep {
     }
 }
 
+/// The viscous particle across face neighbour `k`: its index, the point's (a periodic
+/// image or a wall's mirror of it), and the signs its velocity components are seen
+/// with; `None` across the axis, the vacuum, or to (the mirror of) what takes no part,
+/// whose side would miss the pair's reciprocal term.
+fn partner(s: &Step, k: u32) -> Option<(usize, usize, [f64; 2])> {
+    let pts = s.points;
+    match across(pts, k, s.axisymmetric, s.viscous) {
+        Across::Particle { source, point } => Some((source, point, [1.0, 1.0])),
+        Across::Wall { point } => {
+            let image = &pts.images[point - pts.n_real];
+            let source = image.source as usize;
+            s.viscous[source].then_some((source, point, image.s))
+        }
+        Across::Axis | Across::Vacuum | Across::Closed => None,
+    }
+}
+
 /// The compressive part's explicit push (see the module's comment): each viscous
 /// cell's `V D` into `dilatation`, its `q`, and `w* = w + Δt F/m` into `pushed`.
 fn compressive_push(
@@ -186,22 +193,8 @@ fn compressive_push(
     q: &mut Vec<f64>,
     pushed: &mut [Vec<f64>; 2],
 ) {
-    let pts = s.points;
-    let (rz, n) = (s.axisymmetric, pts.n_real);
-    // The particle across face neighbour `k`, and the signs its velocity is seen with.
-    let other = |k: u32| -> Option<(usize, [f64; 2])> {
-        match across(pts, k, rz, s.viscous) {
-            Across::Particle { source, .. } => Some((source, [1.0, 1.0])),
-            Across::Wall { point } => {
-                let image = &pts.images[point - n];
-                let source = image.source as usize;
-                // The mirror of what takes no part takes none either (the force's
-                // adjoint would be missing from its side).
-                s.viscous[source].then_some((source, image.s))
-            }
-            Across::Axis | Across::Vacuum | Across::Closed => None,
-        }
-    };
+    let (rz, n) = (s.axisymmetric, s.points.n_real);
+    let other = |k: u32| partner(s, k).map(|(source, _, signs)| (source, signs));
     let ring_area = |i: usize| if rz { 2.0 * PI * s.cells.area[i] } else { 0.0 };
     dilatation.clear();
     dilatation.par_extend((0..n).into_par_iter().map(|i| {
