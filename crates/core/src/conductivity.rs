@@ -47,7 +47,7 @@ pub enum Conductivity {
     /// A fixed conductivity `value` (W/(m K)).
     Constant { value: f64 },
     /// The electrons', across the field (needs `[mhd]`'s `plasma`).
-    Braginskii,
+    Braginskii {},
 }
 
 /// The electron collision time τ_e (s) at density `ne` (m⁻³), temperature `te_ev` (eV),
@@ -111,7 +111,7 @@ impl Conductivity {
     pub fn of_ions(&self, rho: f64, ti: f64, b: f64, plasma: &Plasma) -> f64 {
         match *self {
             Conductivity::Constant { value } => value,
-            Conductivity::Braginskii => braginskii_ion_perpendicular(
+            Conductivity::Braginskii {} => braginskii_ion_perpendicular(
                 rho / plasma.ion_mass,
                 ti.max(1.0),
                 plasma.ion_charge(),
@@ -127,7 +127,7 @@ impl Conductivity {
     pub fn at(&self, rho: f64, te: f64, b: f64, plasma: &Plasma, neutral_cross_section: f64) -> f64 {
         match *self {
             Conductivity::Constant { value } => value,
-            Conductivity::Braginskii => braginskii_perpendicular(
+            Conductivity::Braginskii {} => braginskii_perpendicular(
                 plasma.electron_density(rho),
                 te.max(1.0),
                 plasma.charge,
@@ -138,7 +138,7 @@ impl Conductivity {
     }
 
     pub fn needs_plasma(&self) -> bool {
-        matches!(self, Conductivity::Braginskii)
+        matches!(self, Conductivity::Braginskii {})
     }
 
     pub fn validate(&self) -> Result<(), String> {

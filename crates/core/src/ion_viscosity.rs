@@ -25,7 +25,7 @@ pub enum IonViscosity {
     /// A fixed viscosity `value` (Pa s).
     Constant { value: f64 },
     /// Braginskii's η1, across the field (needs `[mhd]`'s `plasma`).
-    Braginskii,
+    Braginskii {},
 }
 
 /// Braginskii's η1 (Pa s) at ion density `ni` (m⁻³), temperature `ti` (K), charge `z`,
@@ -44,14 +44,14 @@ impl IonViscosity {
     pub fn at(&self, rho: f64, ti: f64, b: f64, plasma: &Plasma) -> f64 {
         match *self {
             IonViscosity::Constant { value } => value,
-            IonViscosity::Braginskii => {
+            IonViscosity::Braginskii {} => {
                 braginskii_perpendicular(rho / plasma.ion_mass, ti.max(1.0), plasma.ion_charge(), plasma.ion_mass, b)
             }
         }
     }
 
     pub fn needs_plasma(&self) -> bool {
-        matches!(self, IonViscosity::Braginskii)
+        matches!(self, IonViscosity::Braginskii {})
     }
 
     pub fn validate(&self) -> Result<(), String> {

@@ -33,7 +33,7 @@ pub enum Opacity {
     Constant { rosseland_length: f64, planck_length: f64 },
     /// The free–free opacity of the plasma's ions at their charge (needs `[mhd]`'s
     /// `plasma`).
-    FreeFree,
+    FreeFree {},
 }
 
 /// The bremsstrahlung power density `P_ff` (W/m³) at ion density `ni` (m⁻³), charge
@@ -55,7 +55,7 @@ impl Opacity {
     }
 
     pub fn needs_plasma(&self) -> bool {
-        matches!(self, Opacity::FreeFree)
+        matches!(self, Opacity::FreeFree {})
     }
 
     /// The Rosseland and Planck lengths `(l_R, l_P)` (m) at density `rho` (kg/m³) and
@@ -64,7 +64,7 @@ impl Opacity {
     pub fn lengths(&self, rho: f64, t: f64, ions: &Plasma) -> (f64, f64) {
         match *self {
             Opacity::Constant { rosseland_length, planck_length } => (rosseland_length, planck_length),
-            Opacity::FreeFree => {
+            Opacity::FreeFree {} => {
                 let ni = rho / ions.ion_mass;
                 let z2nn = ions.charge * ions.charge * ni * (ions.charge * ni);
                 if !(z2nn > 0.0 && t > 0.0) {
@@ -85,7 +85,7 @@ mod tests {
     #[test]
     fn the_free_free_lengths_keep_their_ratio_and_scale_as_t_to_the_seven_halves() {
         let ions = Plasma { ion_mass: 3.35e-26, charge: 8.0 };
-        let f = Opacity::FreeFree;
+        let f = Opacity::FreeFree {};
         let (r1, p1) = f.lengths(0.1, 1e6, &ions);
         let (r2, p2) = f.lengths(0.2, 2e6, &ions);
         // 4σ·√11604.5/1.69e-38 = 1.446e33, so l_R/l_P = 4.8e34/1.446e33.
