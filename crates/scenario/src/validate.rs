@@ -407,9 +407,7 @@ impl Check<'_> {
             // keys replace them.
             let base = preset.map(|p| p.material());
             if let Some(strength) = &m.strength {
-                if !strength.is_none() {
-                    self.checked_table(&path.key("strength"), strength, "strength model", || strength.validate())?;
-                }
+                self.checked_table(&path.key("strength"), strength, "strength model", || strength.validate())?;
             }
             if let Some(v) = &m.viscosity {
                 self.checked_table(&path.key("viscosity"), v, "viscosity", || Ok(()))?;
@@ -509,11 +507,14 @@ impl Check<'_> {
         for key in self.map.keys_of(path) {
             if key != "type" && !known.contains(&key) {
                 let names: Vec<&str> = known.iter().map(String::as_str).collect();
-                let hint = suggestion(&key, names.iter().copied());
-                return Err(self.map.key_error(
-                    &path.key(&key),
-                    format!("unknown key `{key}` for a {kind}{what}: expected {}{hint}", listed(&names, "or")),
-                ));
+                let expected = if names.is_empty() {
+                    "it takes no key but `type`".to_string()
+                } else {
+                    format!("expected {}{}", listed(&names, "or"), suggestion(&key, names.iter().copied()))
+                };
+                return Err(self
+                    .map
+                    .key_error(&path.key(&key), format!("unknown key `{key}` for a {kind}{what}: {expected}")));
             }
         }
         self.all_finite(path, &model)?;
