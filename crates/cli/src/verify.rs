@@ -60,23 +60,38 @@ fn pass(ok: bool) -> &'static str {
     }
 }
 
+/// A section that `--only` may name: its name and what it runs.
+type Section = (&'static str, fn(&mut String, &Path, usize) -> Result<()>);
+
 /// The sections `--only` may name.
-pub const SECTIONS: [&str; 1] = ["mhd"];
+pub const SECTIONS: [Section; 3] = [
+    ("mhd", mhd),
+    ("gurney", |md, out, scale| {
+        cylinder(md, out, scale)?;
+        sandwich(md)
+    }),
+    ("ordnance", |md, out, scale| {
+        long_rod(md, out, scale)?;
+        shaped_charge(md, out)?;
+        efp(md, out)
+    }),
+];
 
 pub fn run(out: &Path, quick: bool, only: Option<&str>) -> Result<()> {
     std::fs::create_dir_all(out)?;
     let mut md = String::from("# hefp verification report\n\n");
     let scale = if quick { 2 } else { 1 };
-    match only {
-        None => {}
-        Some("mhd") => {
-            mhd(&mut md, out, scale)?;
-            atomic::write(&out.join("report.md"), md.as_bytes())?;
-            print!("{md}");
-            eprintln!("report written to {}", out.join("report.md").display());
-            return Ok(());
-        }
-        Some(other) => return Err(anyhow!("unknown section `{other}`: --only takes {}", SECTIONS.join(", "))),
+    if let Some(name) = only {
+        let names: Vec<&str> = SECTIONS.iter().map(|s| s.0).collect();
+        let (_, section) = SECTIONS
+            .iter()
+            .find(|s| s.0 == name)
+            .ok_or_else(|| anyhow!("unknown section `{name}`: --only takes {}", names.join(", ")))?;
+        section(&mut md, out, scale)?;
+        atomic::write(&out.join("report.md"), md.as_bytes())?;
+        print!("{md}");
+        eprintln!("report written to {}", out.join("report.md").display());
+        return Ok(());
     }
 
     // Sod.
@@ -444,42 +459,63 @@ fn detonation(md: &mut String, out: &Path) -> Result<()> {
 
 /// The cylinder test against Gurney: TNT in a quick run, four explosives in a full one.
 fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
-    writeln!(md, "## Cylinder test (copper tube, inner radius 13 mm, wall 2.6 mm, 300 mm long between walls, lit on the axis at one end; 1 mm spacing)\n\nWall: the mass mean of the copper within 2 mm of z = 100 mm. Gurney: `√(2E) (M/C + 1/2)^(−1/2)` with the tabulated √(2E).\n\n| explosive | M/C | √(2E), m/s | Gurney, m/s | wall at R/R0 ≈ 2, m/s | at the end, m/s | R/R0 at the end | error at the end | energy drift |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|")?;
+    writeln!(md, "## Cylinder test (copper tube, inner radius 13 mm, wall 2.6 mm, 300 mm long between walls, lit on the axis at one end)\n\nWall: the mass mean of the copper within 2 mm of z = 100 mm. Gurney: `√(2E) (M/C + 1/2)^(−1/2)` with the tabulated √(2E). TNT at two spacings; the others at the finer.\n\n| explosive | spacing, mm | M/C | √(2E), m/s | Gurney, m/s | wall at R/R0 ≈ 2, m/s | at the end, m/s | R/R0 at the end | error at the end | energy drift |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")?;
+    let (coarse, fine) = (0.001, 0.0005);
+    let mut runs: Vec<(&'static str, f64)> = vec![("tnt", coarse), ("tnt", fine)];
+    if scale == 1 {
+        runs.extend(["composition_b", "octol", "petn"].map(|e| (e, fine)));
+    }
     let mut ok = true;
-    let list: &[&'static str] = if scale > 1 { &["tnt"] } else { &["tnt", "composition_b", "octol", "petn"] };
-    for &explosive in list {
-        let r = verification::cylinder_test(explosive, 0.001)?;
+    let mut tnt = Vec::new();
+    for (explosive, spacing) in runs {
+        let r = verification::cylinder_test(explosive, spacing)?;
         let &(_, expansion, v) = r.record.last().expect("a record");
         let at2 = r.record.iter().find(|q| q.1 >= 2.0).map_or(f64::NAN, |q| q.2);
         let e = v / r.gurney - 1.0;
-        ok &= e.abs() <= 0.05;
+        if spacing == fine {
+            ok &= e.abs() <= 0.05;
+        }
         let sqrt_2e = verification::GURNEY.iter().find(|g| g.0 == explosive).map_or(f64::NAN, |g| g.1);
         writeln!(
             md,
-            "| {explosive} | {:.2} | {sqrt_2e:.0} | {:.0} | {at2:.0} | {v:.0} | {expansion:.2} | {:+.1} % | {:.1e} |",
+            "| {explosive} | {:.1} | {:.2} | {sqrt_2e:.0} | {:.0} | {at2:.0} | {v:.0} | {expansion:.2} | {:+.1} % | {:.1e} |",
+            1e3 * spacing,
             r.mass_ratio,
             r.gurney,
             100.0 * e,
             r.energy_drift
         )?;
         if explosive == "tnt" {
-            let (t, u): (Vec<f64>, Vec<f64>) = r.record.iter().map(|q| (q.1, q.2)).unzip();
-            let g = vec![r.gurney; t.len()];
-            chart(
-                &out.join("cylinder_test_tnt.png"),
-                "Cylinder test, TNT in copper: wall velocity at z = 100 mm",
-                "R/R0",
-                "wall velocity [m/s]",
-                &[
-                    lineplot::Series { label: "hefp", x: &t, y: &u, style: lineplot::SeriesStyle::Points },
-                    lineplot::Series { label: "Gurney", x: &t, y: &g, style: lineplot::SeriesStyle::Line },
-                ],
-            )?;
+            tnt.push((spacing, r));
         }
     }
+    let curves: Vec<(String, Vec<f64>, Vec<f64>)> = tnt
+        .iter()
+        .map(|(s, r)| {
+            (
+                format!("hefp, {:.1} mm", 1e3 * s),
+                r.record.iter().map(|q| q.1).collect(),
+                r.record.iter().map(|q| q.2).collect(),
+            )
+        })
+        .collect();
+    let reach = curves.iter().flat_map(|c| c.1.iter().copied()).fold(1.0, f64::max);
+    let (span, gurney) = ([1.0, reach], [tnt[0].1.gurney; 2]);
+    let mut series: Vec<lineplot::Series> = curves
+        .iter()
+        .map(|(label, x, y)| lineplot::Series { label: label.as_str(), x, y, style: lineplot::SeriesStyle::Points })
+        .collect();
+    series.push(lineplot::Series { label: "Gurney", x: &span, y: &gurney, style: lineplot::SeriesStyle::Line });
+    chart(
+        &out.join("cylinder_test_tnt.png"),
+        "Cylinder test, TNT in copper: wall velocity at z = 100 mm",
+        "R/R0",
+        "wall velocity [m/s]",
+        &series,
+    )?;
     writeln!(
         md,
-        "\n![cylinder test](cylinder_test_tnt.png)\n\nTarget: the wall within 5 % of Gurney once well expanded: {}\n",
+        "\n![cylinder test](cylinder_test_tnt.png)\n\nTarget: the wall within 5 % of Gurney once well expanded, at 0.5 mm: {}\n",
         pass(ok)
     )?;
     Ok(())
