@@ -468,7 +468,16 @@ fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
     let mut ok = true;
     let mut tnt = Vec::new();
     for (explosive, spacing) in runs {
-        let r = verification::cylinder_test(explosive, spacing)?;
+        // A run that stops is a row of the table and a failed target, not the end of
+        // the report.
+        let r = match verification::cylinder_test(explosive, spacing) {
+            Ok(r) => r,
+            Err(e) => {
+                ok = false;
+                writeln!(md, "| {explosive} | {:.1} | – | – | – | – | – | – | stopped: {e} | – |", 1e3 * spacing)?;
+                continue;
+            }
+        };
         let &(_, expansion, v) = r.record.last().expect("a record");
         let at2 = r.record.iter().find(|q| q.1 >= 2.0).map_or(f64::NAN, |q| q.2);
         let e = v / r.gurney - 1.0;
@@ -499,25 +508,24 @@ fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
             )
         })
         .collect();
-    let reach = curves.iter().flat_map(|c| c.1.iter().copied()).fold(1.0, f64::max);
-    let (span, gurney) = ([1.0, reach], [tnt[0].1.gurney; 2]);
-    let mut series: Vec<lineplot::Series> = curves
-        .iter()
-        .map(|(label, x, y)| lineplot::Series { label: label.as_str(), x, y, style: lineplot::SeriesStyle::Points })
-        .collect();
-    series.push(lineplot::Series { label: "Gurney", x: &span, y: &gurney, style: lineplot::SeriesStyle::Line });
-    chart(
-        &out.join("cylinder_test_tnt.png"),
-        "Cylinder test, TNT in copper: wall velocity at z = 100 mm",
-        "R/R0",
-        "wall velocity [m/s]",
-        &series,
-    )?;
-    writeln!(
-        md,
-        "\n![cylinder test](cylinder_test_tnt.png)\n\nTarget: the wall within 5 % of Gurney once well expanded, at 0.5 mm: {}\n",
-        pass(ok)
-    )?;
+    if let Some((_, first)) = tnt.first() {
+        let reach = curves.iter().flat_map(|c| c.1.iter().copied()).fold(1.0, f64::max);
+        let (span, gurney) = ([1.0, reach], [first.gurney; 2]);
+        let mut series: Vec<lineplot::Series> = curves
+            .iter()
+            .map(|(label, x, y)| lineplot::Series { label: label.as_str(), x, y, style: lineplot::SeriesStyle::Points })
+            .collect();
+        series.push(lineplot::Series { label: "Gurney", x: &span, y: &gurney, style: lineplot::SeriesStyle::Line });
+        chart(
+            &out.join("cylinder_test_tnt.png"),
+            "Cylinder test, TNT in copper: wall velocity at z = 100 mm",
+            "R/R0",
+            "wall velocity [m/s]",
+            &series,
+        )?;
+        writeln!(md, "\n![cylinder test](cylinder_test_tnt.png)")?;
+    }
+    writeln!(md, "\nTarget: the wall within 5 % of Gurney once well expanded, at 0.5 mm: {}\n", pass(ok))?;
     Ok(())
 }
 
