@@ -457,7 +457,8 @@ fn detonation(md: &mut String, out: &Path) -> Result<()> {
     Ok(())
 }
 
-/// The cylinder test against Gurney: TNT in a quick run, four explosives in a full one.
+/// The cylinder test against Gurney: TNT at 1 and 0.5 mm in a quick run, and Composition B,
+/// Octol and PETN at 0.5 mm besides in a full one; the target is judged at 0.5 mm.
 fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
     writeln!(md, "## Cylinder test (copper tube, inner radius 13 mm, wall 2.6 mm, 300 mm long between walls, lit on the axis at one end)\n\nWall: the mass mean of the copper within 2 mm of z = 100 mm. Gurney: `√(2E) (M/C + 1/2)^(−1/2)` with the tabulated √(2E). TNT at two spacings; the others at the finer.\n\n| explosive | spacing, mm | M/C | √(2E), m/s | Gurney, m/s | wall at R/R0 ≈ 2, m/s | at the end, m/s | R/R0 at the end | error at the end | energy drift |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")?;
     let (coarse, fine) = (0.001, 0.0005);
@@ -525,7 +526,7 @@ fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
         )?;
         writeln!(md, "\n![cylinder test](cylinder_test_tnt.png)")?;
     }
-    writeln!(md, "\nTarget: the wall within 5 % of Gurney once well expanded, at 0.5 mm: {}\n", pass(ok))?;
+    writeln!(md, "\nTarget: the wall within 5 % of Gurney once well expanded, at {} mm: {}\n", 1e3 * fine, pass(ok))?;
     Ok(())
 }
 
