@@ -153,8 +153,9 @@ fn reach2(poly: &[Vertex], xi: f64, yi: f64) -> f64 {
 /// The Voronoi cell of point `i` (spacing `h`) among all points, cut from its box, each
 /// edge labelled with the point across it: cut by the points of the grid cells around
 /// it, ring by ring, until the next ring lies beyond twice the cell's farthest corner.
-/// The order of the cuts (and so the round-off) depends on the positions alone: a
-/// restarted run, with no memory of earlier cells, cuts them the same way.
+/// The order of the cuts (and so the round-off) depends on the positions, the grid's
+/// lattice and the points' order alone: a restarted run, with no memory of earlier
+/// cells, cuts them the same way, and so does a rank holding the cell's neighbours.
 fn voronoi(i: usize, grid: &CellGrid, pts: CutPoints, h: f64, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>) {
     let (xi, yi) = (pts.x[i], pts.y[i]);
     start_box(xi, yi, h, poly);
@@ -343,6 +344,39 @@ pub fn fraction_behind(
     }
 }
 
+/// How many of the spacings `h` (those `counted`) lie in each binade `[2^e, 2^(e+1))`,
+/// indexed by the biased exponent of the f64 (exact, so that counts of the ranks of a
+/// distributed run add up to the whole cloud's).
+pub fn binades(h: &[f64], counted: impl Fn(usize) -> bool) -> Vec<u64> {
+    let mut n = vec![0u64; 2048];
+    for (i, &hi) in h.iter().enumerate() {
+        if counted(i) && hi > 0.0 && hi.is_finite() {
+            n[(hi.to_bits() >> 52) as usize & 0x7ff] += 1;
+        }
+    }
+    n
+}
+
+/// The side (m) of the grid squares the cells are cut from: 0.75 of the median spacing
+/// (taken as 1.5 times the bottom of the binade the median lies in, from
+/// [`binades`]), enlarged by half again until the particles' box `[x0, y0, x1, y1]`
+/// needs no more than four squares per particle.
+pub fn grid_size(binades: &[u64], [x0, y0, x1, y1]: [f64; 4]) -> f64 {
+    let n: u64 = binades.iter().sum();
+    let mut below = 0;
+    let e = binades.iter().position(|&c| {
+        below += c;
+        2 * below >= n
+    });
+    let Some(e) = e.filter(|_| n > 0) else { return 1.0 };
+    let mut size = 0.75 * 1.5 * f64::from_bits((e as u64) << 52);
+    let squares = |s: f64| (((x1 - x0).max(0.0) / s).floor() + 1.0) * (((y1 - y0).max(0.0) / s).floor() + 1.0);
+    while squares(size) > (4 * n).max(16) as f64 {
+        size *= 1.5;
+    }
+    size
+}
+
 impl Cells {
     /// Cells of the real particles among all points `pts` (the real ones first, then
     /// images up to `solid`, then vacuum points, [`crate::surface`]); spacings `h`.
@@ -355,12 +389,18 @@ impl Cells {
     /// (round-off where four points are cocircular) is added to that neighbour's clip
     /// list and its cell cut again, so that every face between two real particles is
     /// seen from both sides.
+    /// The grid the cells are cut from is laid over the points, its squares 0.75 of
+    /// their median spacing; or, with `lattice`, has squares of that side (m) on the
+    /// lattice through the origin ([`CellGrid::build_on_lattice`]), so that each cell's
+    /// cuts, and their round-off, are the same among the whole cloud's points and among
+    /// any subset of them holding its neighbours (a distributed run's rank).
     pub fn build(
         &mut self,
         grid: &mut CellGrid,
         list: &mut NeighbourList,
         pts: CutPoints,
         h: &[f64],
+        lattice: Option<f64>,
         axisymmetric: bool,
     ) {
         let n = list.count.len();
@@ -370,7 +410,10 @@ impl Cells {
         self.face_count.resize(n, 0);
         self.first.resize(n, 0);
         self.blocks.resize_with(n.div_ceil(BLOCK), Vec::new);
-        grid.build_scaled(pts.x, pts.y, h, 0.75);
+        match lattice {
+            Some(size) => grid.build_on_lattice(pts.x, pts.y, size),
+            None => grid.build_scaled(pts.x, pts.y, h, 0.75),
+        }
         let grid = &*grid;
         (
             self.blocks.par_iter_mut(),
@@ -515,6 +558,7 @@ impl Cells {
 #[cfg(test)]
 mod tests {
     use super::*;
+
     use crate::neighbours::{select_brute_force, SelectionRule};
     use rand::{Rng, SeedableRng};
 
@@ -539,7 +583,7 @@ mod tests {
         let (x, y, h) = cloud(12, 0.5);
         let mut list = select_brute_force(&x, &y, &h, &RULE);
         let mut c = Cells::default();
-        c.build(&mut CellGrid::default(), &mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, false);
+        c.build(&mut CellGrid::default(), &mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, None, false);
         for i in 0..x.len() {
             let interior = (2.5..9.5).contains(&x[i]) && (2.5..9.5).contains(&y[i]);
             if !interior {
@@ -559,7 +603,7 @@ mod tests {
         let (x, y, h) = cloud(10, 0.6);
         let mut list = select_brute_force(&x, &y, &h, &RULE);
         let mut c = Cells::default();
-        c.build(&mut CellGrid::default(), &mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, false);
+        c.build(&mut CellGrid::default(), &mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, None, false);
         let closed = |k: usize| c.faces_of(k).iter().all(|f| f.neighbour != VACUUM);
         let mut shared = 0;
         for i in (0..x.len()).filter(|&i| closed(i)) {
@@ -600,6 +644,7 @@ mod tests {
                 &mut list,
                 CutPoints { x: &xs, y: &y, solid: xs.len() },
                 &h,
+                None,
                 axisymmetric,
             );
             let (mut sx, mut sy, mut total, mut vacuum) = (0.0, 0.0, 0.0, 0);
@@ -631,7 +676,7 @@ mod tests {
         let (x, y, h) = (vec![5.0], vec![0.0], vec![0.5]);
         let mut list = select_brute_force(&x, &y, &h, &RULE);
         let mut c = Cells::default();
-        c.build(&mut CellGrid::default(), &mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, true);
+        c.build(&mut CellGrid::default(), &mut list, CutPoints { x: &x, y: &y, solid: x.len() }, &h, None, true);
         let a = 0.25;
         assert!((c.area[0] - a).abs() < 1e-14);
         assert!((c.volume[0] - 2.0 * std::f64::consts::PI * a * 5.0).abs() < 1e-12);

@@ -203,7 +203,10 @@ pub fn maintain(
             remove[i] = true;
             touched[i] = true;
             touched[j] = true;
-            counts.removed += 1;
+            // Another rank's particle is counted by its own rank.
+            if !p.halo[i] {
+                counts.removed += 1;
+            }
             changed = true;
         }
     }
@@ -223,7 +226,12 @@ pub fn maintain(
                 p.h0[i] = h0;
                 p.push(b);
                 *p.h0.last_mut().expect("just pushed") = h0;
-                counts.inserted += 1;
+                // A half of another rank's particle is that rank's too.
+                let halo = p.halo[i];
+                *p.halo.last_mut().expect("just pushed") = halo;
+                if !halo {
+                    counts.inserted += 1;
+                }
             }
         }
     }

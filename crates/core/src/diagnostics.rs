@@ -39,8 +39,16 @@ pub struct Totals {
 
 impl Totals {
     pub fn of(p: &Particles) -> Totals {
-        let mut t = Totals::default();
-        for i in 0..p.len() {
+        Totals::default().adding(p)
+    }
+
+    /// These totals with the particles' own (not their halo, [`Particles::halo`])
+    /// added in index order: the sum a distributed run takes rank after rank, each
+    /// rank's share next in the cloud's order, to the bits of [`Totals::of`] on one
+    /// machine.
+    pub fn adding(mut self, p: &Particles) -> Totals {
+        let t = &mut self;
+        for i in (0..p.len()).filter(|&i| p.halo.get(i) != Some(&true)) {
             let m = p.mass[i];
             t.mass += m;
             t.momentum_x += m * p.vx[i];
@@ -50,7 +58,7 @@ impl Totals {
             t.radiation += m * p.e_radiation[i];
             t.magnetic += m * p.emag[i];
         }
-        t
+        self
     }
 
     /// Kinetic, internal, gravitational, magnetic and radiation energy.

@@ -31,6 +31,7 @@ pub mod simulation;
 pub mod stencil;
 pub mod strength;
 pub mod surface;
+pub mod team;
 pub mod timestep;
 pub mod two_temperature;
 

@@ -156,9 +156,16 @@ impl CellGrid {
         while ((ext[0] / size).floor() + 1.0) * ((ext[1] / size).floor() + 1.0) > max_cells {
             size *= 1.5;
         }
-        self.origin = lo;
+        self.fill(px, py, lo, hi, size);
+    }
+
+    /// Bins the points into cells of side `size` from `origin` over the box up to `hi`.
+    fn fill(&mut self, px: &[f64], py: &[f64], origin: [f64; 2], hi: [f64; 2], size: f64) {
+        let n = px.len();
+        self.origin = origin;
         self.size = size;
-        self.dims = [(ext[0] / size) as usize + 1, (ext[1] / size) as usize + 1];
+        let span = |k: usize| if n == 0 { 0 } else { ((hi[k] - origin[k]).max(0.0) / size) as usize + 1 };
+        self.dims = [span(0).max(1), span(1).max(1)];
         let ncell = self.dims[0] * self.dims[1];
         self.start.clear();
         self.start.resize(ncell + 1, 0);
@@ -179,6 +186,18 @@ impl CellGrid {
             fill[c as usize] += 1;
         }
         self.cell_of = cell_of;
+    }
+
+    /// Bins the points into the squares of side `size` (m) of the lattice through the
+    /// origin: which square a point is in, and so the order in which
+    /// [`CellGrid::for_each_in_ring`] visits the points, depends on its position alone,
+    /// not on what other points there are.
+    pub fn build_on_lattice(&mut self, px: &[f64], py: &[f64], size: f64) {
+        let (lo, hi) = px.iter().zip(py).fold(([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]), |(lo, hi), (&x, &y)| {
+            ([lo[0].min(x), lo[1].min(y)], [hi[0].max(x), hi[1].max(y)])
+        });
+        let snap = |v: f64| if v.is_finite() { (v / size).floor() * size } else { 0.0 };
+        self.fill(px, py, [snap(lo[0]), snap(lo[1])], [hi[0].max(lo[0]), hi[1].max(lo[1])], size);
     }
 
     /// Bins the points into cells of `factor` times the median of the spacings `h`.

@@ -87,6 +87,17 @@ pub struct Particles {
     /// ([`crate::physics::radiation`]); 0 otherwise.
     #[serde(default)]
     pub e_radiation: Vec<f64>,
+    /// The particle's place along the space-filling curve when the particles were last
+    /// put in its order ([`crate::order`]); `u64::MAX` for one placed since. The
+    /// particles are always in the order of `(order, id)`, so that any subset of them
+    /// (a rank's share and its halo in a distributed run) keeps the order the whole
+    /// cloud has, and with it every tie-break by index.
+    #[serde(default)]
+    pub order: Vec<u64>,
+    /// Whether the particle is another rank's, held as a neighbour of this rank's own
+    /// (a distributed run): it is stepped with them, but not counted, and not kept.
+    #[serde(skip)]
+    pub halo: Vec<bool>,
     /// Next id to hand out on insertion.
     pub next_id: u64,
 }
@@ -95,9 +106,32 @@ pub struct Particles {
 macro_rules! scalar_fields {
     ($($f:ident),* $(,)?) => {
         impl Particles {
+            /// Words in one packed particle.
+            pub const PACKED_WORDS: usize = 4 + [$(stringify!($f)),*].len();
+
             /// Every f64 field, so that bulk operations treat them all alike.
             fn scalar_fields_mut(&mut self) -> [&mut Vec<f64>; [$(stringify!($f)),*].len()] {
                 [$(&mut self.$f),*]
+            }
+
+            /// Appends particle i's words for another rank ([`Particles::PACKED_WORDS`]
+            /// of them): id, material, body, place on the curve, then every f64 field
+            /// bit for bit.
+            pub fn pack(&self, i: usize, out: &mut Vec<u64>) {
+                out.extend([self.id[i], self.material[i] as u64, self.body[i] as u64, self.order[i]]);
+                $(out.push(self.$f[i].to_bits());)*
+            }
+
+            /// Appends the particle `words` from [`Particles::pack`], marked as a halo
+            /// particle or as this rank's own.
+            pub fn push_packed(&mut self, words: &[u64], halo: bool) {
+                self.id.push(words[0]);
+                self.material.push(words[1] as u16);
+                self.body.push(words[2] as u32);
+                self.order.push(words[3]);
+                self.halo.push(halo);
+                let mut rest = words[4..Self::PACKED_WORDS].iter();
+                $(self.$f.push(f64::from_bits(*rest.next().expect("a whole particle")));)*
             }
 
             fn clone_scalars_from(&mut self, src: &Particles) {
@@ -112,6 +146,8 @@ macro_rules! scalar_fields {
                 gather(&mut self.id, order);
                 gather(&mut self.material, order);
                 gather(&mut self.body, order);
+                gather(&mut self.order, order);
+                gather(&mut self.halo, order);
                 $(gather(&mut self.$f, order);)*
             }
         }
@@ -166,6 +202,8 @@ impl Clone for Particles {
         self.id.clone_from(&src.id);
         self.material.clone_from(&src.material);
         self.body.clone_from(&src.body);
+        self.order.clone_from(&src.order);
+        self.halo.clone_from(&src.halo);
         self.clone_scalars_from(src);
         self.next_id = src.next_id;
     }
@@ -222,6 +260,8 @@ impl Particles {
     pub fn push(&mut self, q: ParticleInit) {
         self.id.push(self.next_id);
         self.next_id += 1;
+        self.order.push(u64::MAX);
+        self.halo.push(false);
         self.material.push(q.material);
         self.body.push(q.body);
         self.mass.push(q.mass);
@@ -335,15 +375,20 @@ impl Particles {
         keep(&mut self.id, remove);
         keep(&mut self.material, remove);
         keep(&mut self.body, remove);
+        keep(&mut self.order, remove);
+        keep(&mut self.halo, remove);
         for f in self.scalar_fields_mut() {
             keep(f, remove);
         }
     }
 
     /// Fills the undisturbed state and the magnetic fields of a checkpoint written
-    /// before they existed (none).
+    /// before they existed (none), its places on the curve (none yet) and its halo
+    /// flags (a checkpoint holds no halo).
     pub fn fill_rest_state(&mut self) {
         let n = self.len();
+        self.order.resize(n, u64::MAX);
+        self.halo.resize(n, false);
         for f in [
             &mut self.rest_rho,
             &mut self.rest_p,

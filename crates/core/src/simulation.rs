@@ -49,6 +49,9 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::time::Instant;
 
+/// Steps between sizings of the cells' grid ([`Simulation::prepare`]).
+pub const GRID_EVERY: u64 = 20;
+
 /// Wall time spent in each phase of the step since the simulation was made or restarted
 /// (s), for the run manifest and the profiles of `docs/performance.md`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
@@ -269,6 +272,10 @@ pub struct Checkpoint {
     pub driven_energy: f64,
     #[serde(default)]
     pub radiated_energy: f64,
+    /// The side of the cells' grid squares (m; 0 in checkpoints written before it: set
+    /// anew at the next step).
+    #[serde(default)]
+    pub cut_grid_size: f64,
 }
 
 /// Scratch space reused from step to step (no allocation per particle per step).
@@ -393,6 +400,14 @@ pub struct Simulation {
     /// The radiation solve's iterations in the last step.
     pub radiation_iterations: usize,
     /// Wall time per phase (not part of the state: a restart starts it from zero).
+    /// The side of the squares of the grid the cells are cut from (m), renewed every
+    /// [`GRID_EVERY`] steps ([`cells::grid_size`]), when the grid is `shared_grid`.
+    pub cut_grid_size: f64,
+    /// Whether the cells' grid is a lattice shared by every rank of a distributed run
+    /// (set by its driver), rather than laid over this simulation's own points. The
+    /// cells agree to round-off either way; with the lattice, they agree to the bit
+    /// among any number of ranks (one included: `mpirun -n 1`).
+    pub shared_grid: bool,
     pub times: PhaseTimes,
     work: Workspace,
 }
@@ -427,9 +442,12 @@ impl Simulation {
             thermoelectric_substeps: 0,
             hall_substeps: 0,
             radiation_iterations: 0,
+            cut_grid_size: 0.0,
+            shared_grid: false,
             times: PhaseTimes::default(),
             work: Workspace::default(),
         };
+        sim.regrid(&mut crate::team::Alone);
         if !sim.particles.is_empty() {
             let wanted = sim.particles.rho.clone();
             sim.build_neighbours();
@@ -467,6 +485,7 @@ impl Simulation {
             mhd: self.mhd.clone(),
             driven_energy: self.driven_energy,
             radiated_energy: self.radiated_energy,
+            cut_grid_size: self.cut_grid_size,
         }
     }
 
@@ -495,6 +514,8 @@ impl Simulation {
             thermoelectric_substeps: 0,
             hall_substeps: 0,
             radiation_iterations: 0,
+            cut_grid_size: c.cut_grid_size,
+            shared_grid: false,
             times: PhaseTimes::default(),
             work: Workspace::default(),
         };
@@ -623,8 +644,9 @@ impl Simulation {
     }
 
     /// Images, neighbours and cells at the current positions, remembered with the
-    /// positions and spacings they were built for.
-    fn rebuild(&mut self) {
+    /// positions and spacings they were built for (what [`Simulation::fragments`] reads,
+    /// for a simulation made from a checkpoint).
+    pub fn rebuild(&mut self) {
         self.build_neighbours();
         self.build_cells();
         let (p, b) = (&self.particles, &mut self.work.built);
@@ -645,7 +667,8 @@ impl Simulation {
         // The Voronoi neighbours of the current positions, so that the cells agree on
         // every shared face at every stage (the points move within a step).
         let pts = CutPoints { x: &w.cut_x, y: &w.cut_y, solid: w.points.len() };
-        w.cells.build(&mut w.cut_grid, &mut w.list, pts, &p.h, self.geometry.is_axisymmetric());
+        let lattice = self.shared_grid.then_some(self.cut_grid_size);
+        w.cells.build(&mut w.cut_grid, &mut w.list, pts, &p.h, lattice, self.geometry.is_axisymmetric());
         if self.mhd.as_ref().is_some_and(|m| m.current.is_some() || m.field.is_some()) {
             w.exterior.find(&p.x, &p.y, &p.h, &self.domain);
         }
@@ -670,7 +693,7 @@ impl Simulation {
         w.settings_min_pressure.clear();
         w.settings_min_pressure.extend(p.material.iter().map(|&m| self.materials[m as usize].min_pressure()));
         w.stencils.build(&w.list, &w.points.x, &w.points.y);
-        self.degenerate_stencils = w.stencils.degenerate.iter().filter(|&&d| d).count();
+        self.degenerate_stencils = w.stencils.degenerate.iter().zip(&p.halo).filter(|&(&d, &halo)| d && !halo).count();
         w.points.update_states(p, &self.materials);
         match &self.gravity {
             Some(gravity) => {
@@ -730,8 +753,69 @@ impl Simulation {
         }
     }
 
-    /// Advances by one step, landing exactly on `t_stop` if it comes first.
+    /// Advances by one step, landing exactly on `t_stop` if it comes first; every
+    /// `reorder_every` steps the particles are first put in Morton order.
     pub fn step(&mut self, t_stop: f64) -> Result<StepReport, SimError> {
+        self.prepare(&mut crate::team::Alone);
+        self.step_with(t_stop, &mut crate::team::Alone)
+    }
+
+    /// What a step starts with now and then, over the whole cloud (of every rank of
+    /// `team`): every [`GRID_EVERY`] steps the cells' grid is sized anew, and every
+    /// `reorder_every` steps (not the first) the particles are put in Morton order.
+    /// Returns whether they were.
+    pub fn prepare(&mut self, team: &mut dyn crate::team::Team) -> bool {
+        let p = &self.particles;
+        let every = self.numerics.reorder_every;
+        let reorder = every > 0 && self.step > 0 && self.step % every == 0;
+        if !(reorder || self.step % GRID_EVERY == 0 || self.cut_grid_size <= 0.0) {
+            return false;
+        }
+        let bounds = team.bounds(crate::order::bounds(&p.x, &p.y, |i| !p.halo[i]));
+        if reorder {
+            self.reorder(bounds);
+        }
+        if self.step % GRID_EVERY == 0 || self.cut_grid_size <= 0.0 {
+            self.regrid_within(team, bounds);
+        }
+        reorder
+    }
+
+    /// Sizes the cells' grid from the whole cloud's spacings (every rank's own).
+    fn regrid(&mut self, team: &mut dyn crate::team::Team) {
+        let p = &self.particles;
+        let bounds = team.bounds(crate::order::bounds(&p.x, &p.y, |i| !p.halo[i]));
+        self.regrid_within(team, bounds);
+    }
+
+    fn regrid_within(&mut self, team: &mut dyn crate::team::Team, bounds: [f64; 4]) {
+        let p = &self.particles;
+        let mut counts = cells::binades(&p.h, |i| !p.halo[i]);
+        team.sum(&mut counts);
+        self.cut_grid_size = cells::grid_size(&counts, bounds);
+    }
+
+    /// Puts the particles in Morton order over the box `[x0, y0, x1, y1]` (m; the
+    /// whole cloud's, in a distributed run every rank's), each particle's place
+    /// remembered in [`Particles::order`].
+    fn reorder(&mut self, bounds: [f64; 4]) {
+        let p = &mut self.particles;
+        let mut keys = std::mem::take(&mut p.order);
+        crate::order::morton_keys(&p.x, &p.y, bounds, &mut keys);
+        p.order = keys;
+        let order = crate::order::sorted_order(&p.order, &p.id);
+        p.permute(&order);
+        // The electrons' start-of-step state (two temperatures) moves with them.
+        for v in [&mut self.work.rho_start, &mut self.work.adiabatic_start] {
+            if !v.is_empty() {
+                *v = order.iter().map(|&k| v[k as usize]).collect();
+            }
+        }
+    }
+
+    /// One step, its length agreed with the other ranks of `team` (a distributed run;
+    /// [`crate::team::Alone`] on one machine).
+    pub fn step_with(&mut self, t_stop: f64, team: &mut dyn crate::team::Team) -> Result<StepReport, SimError> {
         if !self.cells_current() {
             self.rebuild();
         }
@@ -744,7 +828,7 @@ impl Simulation {
         };
         let until = t_stop - self.time;
         let p = &self.particles;
-        let side = timestep::side_limit(&self.domain, &p.x, &p.y, &p.vx, &p.vy, &p.h);
+        let side = timestep::side_limit(&self.domain, &p.x, &p.y, &p.vx, &p.vy, &p.h, &p.halo);
         let mats = &self.materials;
         self.work.headroom.clear();
         // Lifted to its floor, a gas has no headroom left and would stop the clock: the
@@ -757,18 +841,18 @@ impl Simulation {
                 p.e[i] - mats[p.material[i] as usize].eos.energy_floor(p.rho[i])
             }
         }));
-        let choice = timestep::choose(
+        let shortest = timestep::choose(
             &self.particles.h,
             &self.particles.c,
             &self.work.headroom,
             &self.work.gas,
+            &self.particles.halo,
             &self.work.rates0,
             &ctl,
             side,
-            self.last_dt.map(|c| c.dt),
-            until,
         );
-        let mut choice = choice;
+        let shortest = team.agree_step(shortest, &self.particles);
+        let mut choice = timestep::settle(shortest, ctl.growth, self.last_dt.map(|c| c.dt), until);
         if let Some(m) = &self.mhd {
             let (p, w, mats) = (&self.particles, &self.work, &self.materials);
             let q = Viscosity { linear: self.numerics.viscosity_linear, quadratic: self.numerics.viscosity_quadratic };
@@ -828,16 +912,6 @@ impl Simulation {
         self.domain.reflect(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
         self.domain.keep_off_sides(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy, &p.h);
         self.domain.enforce(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
-        if self.numerics.reorder_every > 0 && (self.step + 1) % self.numerics.reorder_every == 0 {
-            let order = crate::order::morton_order(&p.x, &p.y, &p.id);
-            p.permute(&order);
-            // The electrons' start-of-step state (two temperatures) moves with them.
-            for v in [&mut self.work.rho_start, &mut self.work.adiabatic_start] {
-                if !v.is_empty() {
-                    *v = order.iter().map(|&k| v[k as usize]).collect();
-                }
-            }
-        }
         lap(&mut self.times.integrate, start);
         self.end_of_step_cells();
         let start = Instant::now();
@@ -1365,7 +1439,7 @@ impl Simulation {
     /// First particle (lowest index) with a non-finite or non-physical value.
     fn check_health(&self, choice: Choice) -> Result<(), SimError> {
         let p = &self.particles;
-        let bad = (0..p.len()).into_par_iter().find_first(|&i| {
+        let bad = (0..p.len()).into_par_iter().filter(|&i| !p.halo[i]).find_first(|&i| {
             let finite = [p.x[i], p.y[i], p.vx[i], p.vy[i], p.rho[i], p.e[i], p.p[i]].iter().all(|v| v.is_finite());
             !finite || p.rho[i] <= 0.0 || p.e[i] < self.energy_floor(i)
         });
@@ -1401,7 +1475,9 @@ impl Simulation {
             if self.work.gas[i] {
                 let floor = self.materials[p.material[i] as usize].eos.energy_floor(p.rho[i]);
                 if p.e[i] < floor {
-                    self.floor_energy += p.mass[i] * (floor - p.e[i]);
+                    if !p.halo[i] {
+                        self.floor_energy += p.mass[i] * (floor - p.e[i]);
+                    }
                     p.e[i] = floor;
                 }
             }

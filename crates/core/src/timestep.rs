@@ -108,11 +108,20 @@ pub struct Controls {
 }
 
 /// The smallest `½ max(d_i, h_i/10) / w_n` over particles moving towards a wall or the
-/// axis.
-pub fn side_limit(domain: &Domain, x: &[f64], y: &[f64], vx: &[f64], vy: &[f64], h: &[f64]) -> Option<(f64, usize)> {
+/// axis (the `halo` ones left out: another rank counts them).
+pub fn side_limit(
+    domain: &Domain,
+    x: &[f64],
+    y: &[f64],
+    vx: &[f64],
+    vy: &[f64],
+    h: &[f64],
+    halo: &[bool],
+) -> Option<(f64, usize)> {
     let mirror = |k: usize| matches!(domain.sides[k], SideKind::Wall | SideKind::Axis);
     (0..x.len())
         .into_par_iter()
+        .filter(|&i| !halo[i])
         .map(|i| {
             let mut dt = f64::INFINITY;
             for (d, (q, v)) in [(x[i], vx[i]), (y[i], vy[i])].into_iter().enumerate() {
@@ -130,23 +139,24 @@ pub fn side_limit(domain: &Domain, x: &[f64], y: &[f64], vx: &[f64], vy: &[f64],
         .reduce_with(|a, b| if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) { b } else { a })
 }
 
-/// The step from the rates at the start of the step; `until` is the time left to the
-/// next stop (output or end); `side` is [`side_limit`].
+/// The shortest step the particles' own limits allow, from the rates at the start of
+/// the step, the `halo` particles left out; `side` is [`side_limit`]. [`settle`] then
+/// applies the growth limit and lands on the next stop.
 #[allow(clippy::too_many_arguments)]
 pub fn choose(
     h: &[f64],
     c: &[f64],
     e: &[f64],
     gas: &[bool],
+    halo: &[bool],
     rates: &Rates,
     ctl: &Controls,
     side: Option<(f64, usize)>,
-    prev: Option<f64>,
-    until: f64,
 ) -> Choice {
     // (dt, limit, particle) minimised with ties to the lowest index: deterministic.
     let best = (0..h.len())
         .into_par_iter()
+        .filter(|&i| !halo[i])
         .map(|i| {
             let courant = (ctl.cfl * h[i] / (c[i] + rates.approach[i]), Limit::Courant, i);
             let volume = (ctl.max_volume_change / rates.div[i].abs(), Limit::Volume, i);
@@ -164,9 +174,15 @@ pub fn choose(
             choice = Choice { dt, limit: Limit::Side, particle: Some(i) };
         }
     }
+    choice
+}
+
+/// The step from the shortest the particles allow: no longer than `growth` times the
+/// previous step `prev`, and landed on the next stop `until` (s) away.
+pub fn settle(mut choice: Choice, growth: f64, prev: Option<f64>, until: f64) -> Choice {
     if let Some(prev) = prev {
-        if ctl.growth * prev < choice.dt {
-            choice = Choice { dt: ctl.growth * prev, limit: Limit::Growth, particle: None };
+        if growth * prev < choice.dt {
+            choice = Choice { dt: growth * prev, limit: Limit::Growth, particle: None };
         }
     }
     land(choice, until)
@@ -195,6 +211,10 @@ mod tests {
         r.div = vec![0.0, 0.0, -100.0];
         let ctl = Controls { cfl: 0.5, max_volume_change: 0.1, growth: 1.1 };
         let e = [1.0; 3];
+        let halo = [false; 3];
+        let choose = |h: &[f64], c: &[f64], e: &[f64], gas: &[bool], r: &Rates, ctl: &Controls, side, prev, until| {
+            settle(super::choose(h, c, e, gas, &halo[..h.len()], r, ctl, side), ctl.growth, prev, until)
+        };
         let ch = choose(&[1.0, 0.5, 1.0], &[1.0, 1.0, 1.0], &e, &[true; 3], &r, &ctl, None, None, 10.0);
         assert_eq!((ch.limit, ch.particle), (Limit::Volume, Some(2)));
         assert!((ch.dt - 1e-3).abs() < 1e-15);

@@ -13,6 +13,9 @@
 //! The drawing radius is written as `"radius [m]"` (useful for ParaView's
 //! glyph filter), and the time as the dataset's `TimeValue` field data.
 //!
+//! [`write_pvtp`] writes the parallel file (`.pvtp`) that joins the pieces the ranks
+//! of a distributed run write, one `.vtp` each, into one dataset.
+//!
 //! [`write_pvd`] writes a ParaView collection listing the frames of a run
 //! with their times, so ParaView shows a time series. Both writers are atomic
 //! (see [`crate::atomic`]).
@@ -64,6 +67,34 @@ pub fn write_pvd(path: &Path, entries: &[(f64, String)]) -> io::Result<()> {
         ));
     }
     xml.push_str("  </Collection>\n</VTKFile>\n");
+    atomic::write(path, xml.as_bytes())
+}
+
+/// Writes the parallel PolyData file (`.pvtp`) joining the `.vtp` `pieces` (file names
+/// relative to it), each written from a frame with the arrays of `frame` (one rank's),
+/// atomically.
+pub fn write_pvtp(path: &Path, frame: &Frame, pieces: &[String]) -> io::Result<()> {
+    let mut xml = String::from(
+        "<?xml version=\"1.0\"?>\n\
+         <VTKFile type=\"PPolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  \
+         <PPolyData GhostLevel=\"0\">\n    <PPointData>\n",
+    );
+    let array = |xml: &mut String, name: &str, components: usize| {
+        xml.push_str(&format!(
+            "      <PDataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"{components}\"/>\n",
+            escape(name)
+        ))
+    };
+    for field in &frame.fields {
+        array(&mut xml, &field.label(), if matches!(field.data, FieldData::Vector(..)) { 3 } else { 1 });
+    }
+    array(&mut xml, RADIUS_ARRAY, 1);
+    xml.push_str("    </PPointData>\n    <PPoints>\n");
+    xml.push_str("      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n    </PPoints>\n");
+    for piece in pieces {
+        xml.push_str(&format!("    <Piece Source=\"{}\"/>\n", escape(piece)));
+    }
+    xml.push_str("  </PPolyData>\n</VTKFile>\n");
     atomic::write(path, xml.as_bytes())
 }
 
