@@ -34,7 +34,33 @@ struct Loaded {
     fields: Vec<(String, String, Vec<f64>)>,
 }
 
+/// A frame from a `.vtp` file, or from the pieces a `.pvtp` file joins (a distributed
+/// run's), in the order it lists them.
 fn load_vtp(path: &Path) -> Result<Loaded> {
+    if path.extension().is_some_and(|e| e == "pvtp") {
+        let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+        let folder = path.parent().unwrap_or(Path::new("."));
+        let mut joined: Option<Loaded> = None;
+        for source in text.lines().filter_map(|l| l.split("Source=\"").nth(1)?.split('"').next()) {
+            let piece = load_piece(&folder.join(source))?;
+            match &mut joined {
+                None => joined = Some(piece),
+                Some(all) => {
+                    all.x.extend(piece.x);
+                    all.y.extend(piece.y);
+                    all.radius.extend(piece.radius);
+                    for (field, (_, _, values)) in all.fields.iter_mut().zip(piece.fields) {
+                        field.2.extend(values);
+                    }
+                }
+            }
+        }
+        return joined.ok_or_else(|| anyhow!("{} joins no pieces", path.display()));
+    }
+    load_piece(path)
+}
+
+fn load_piece(path: &Path) -> Result<Loaded> {
     let vtk = vtkio::Vtk::import(path).map_err(|e| anyhow!("reading {}: {e}", path.display()))?;
     let DataSet::PolyData { pieces, .. } = vtk.data else { bail!("{} holds no particles", path.display()) };
     let Some(Piece::Inline(piece)) = pieces.into_iter().next() else {

@@ -39,6 +39,93 @@ use std::time::{Instant, SystemTime};
 /// Set by Ctrl-C / SIGTERM: the run writes a checkpoint and stops at the end of the step.
 pub static STOP: AtomicBool = AtomicBool::new(false);
 
+/// The counts a diagnostics row holds, of the whole cloud.
+#[derive(Clone, Copy, Debug)]
+pub struct Tally {
+    pub totals: Totals,
+    pub particles: u64,
+    pub inserted: u64,
+    pub removed: u64,
+    pub degenerate_stencils: u64,
+    pub floor_energy: f64,
+}
+
+/// Who takes the run's steps: this machine alone ([`Single`]), or the ranks of a
+/// distributed run, each with its share of the cloud (`crate::distributed`, the `mpi`
+/// feature). Every rank calls every method at the same point of the run.
+pub trait Crew {
+    /// Keeps this rank's share of the whole cloud `sim` holds as the run starts, or
+    /// says why the ranks cannot run it.
+    fn share(&mut self, sim: &mut Simulation) -> Result<()>;
+    /// The leader's `text`, on every rank (where the leader put the run directory).
+    fn from_leader(&mut self, text: String) -> String;
+    /// One step of the whole cloud.
+    fn step(&mut self, sim: &mut Simulation, stop: f64) -> Result<hefp_core::StepReport>;
+    /// The whole cloud's totals and counts.
+    fn tally(&mut self, sim: &Simulation) -> Tally;
+    /// The whole cloud as one simulation, on the leader alone (the one that writes
+    /// the run's files); `None` elsewhere.
+    fn whole<'a>(&mut self, sim: &'a Simulation) -> Option<std::borrow::Cow<'a, Simulation>>;
+    /// What the manifest records of how the run was shared out (collective).
+    fn report(&mut self) -> serde_json::Value;
+    /// Whether `flag` holds on any rank.
+    fn any(&mut self, flag: bool) -> bool;
+    /// Whether this rank writes the run's own files (diagnostics, pictures, manifest,
+    /// checkpoint) and speaks.
+    fn leader(&self) -> bool;
+    /// This rank and the number of ranks, when there are several: each writes its
+    /// share of an output as a piece.
+    fn piece(&self) -> Option<(usize, usize)>;
+}
+
+/// A run on this machine alone.
+pub struct Single;
+
+impl Crew for Single {
+    fn share(&mut self, _sim: &mut Simulation) -> Result<()> {
+        Ok(())
+    }
+
+    fn from_leader(&mut self, text: String) -> String {
+        text
+    }
+
+    fn step(&mut self, sim: &mut Simulation, stop: f64) -> Result<hefp_core::StepReport> {
+        Ok(sim.step(stop)?)
+    }
+
+    fn tally(&mut self, sim: &Simulation) -> Tally {
+        Tally {
+            totals: sim.totals(),
+            particles: sim.particles.len() as u64,
+            inserted: sim.cloud_counts.inserted,
+            removed: sim.cloud_counts.removed,
+            degenerate_stencils: sim.degenerate_stencils as u64,
+            floor_energy: sim.floor_energy,
+        }
+    }
+
+    fn whole<'a>(&mut self, sim: &'a Simulation) -> Option<std::borrow::Cow<'a, Simulation>> {
+        Some(std::borrow::Cow::Borrowed(sim))
+    }
+
+    fn report(&mut self) -> serde_json::Value {
+        serde_json::Value::Null
+    }
+
+    fn any(&mut self, flag: bool) -> bool {
+        flag
+    }
+
+    fn leader(&self) -> bool {
+        true
+    }
+
+    fn piece(&self) -> Option<(usize, usize)> {
+        None
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct PictureSpec {
     pub field: String,
@@ -141,15 +228,43 @@ struct Writer<'a> {
 }
 
 impl Writer<'_> {
-    fn output(&mut self, sim: &Simulation) -> Result<()> {
+    /// Writes an output: the VTK frame (one piece per rank, joined by a `.pvtp`, in a
+    /// distributed run), and on the leader, which holds the `whole` cloud, the
+    /// pictures, diagnostics and fragments.
+    fn output(&mut self, sim: &Simulation, whole: Option<&Simulation>, piece: Option<(usize, usize)>) -> Result<()> {
         let t0 = Instant::now();
         let d = Derived::of(sim);
         let frame = frames::frame(sim, &d, &self.plan.fields);
-        let name = format!("{:06}.vtp", sim.step);
-        let path = self.dir.join("output").join(&name);
-        vtk::write_vtp(&path, &frame).with_context(|| format!("writing {}", path.display()))?;
+        let stem = format!("{:06}", sim.step);
+        let (name, path) = match piece {
+            None => {
+                let name = format!("{stem}.vtp");
+                let path = self.dir.join("output").join(&name);
+                vtk::write_vtp(&path, &frame).with_context(|| format!("writing {}", path.display()))?;
+                (name, path)
+            }
+            Some((rank, ranks)) => {
+                let piece_name = |r: usize| format!("{stem}_{r:04}.vtp");
+                let path = self.dir.join("output").join(piece_name(rank));
+                vtk::write_vtp(&path, &frame).with_context(|| format!("writing {}", path.display()))?;
+                let name = format!("{stem}.pvtp");
+                let joined = self.dir.join("output").join(&name);
+                if whole.is_some() {
+                    let pieces: Vec<String> = (0..ranks).map(piece_name).collect();
+                    vtk::write_pvtp(&joined, &frame, &pieces)
+                        .with_context(|| format!("writing {}", joined.display()))?;
+                }
+                (name, joined)
+            }
+        };
+        self.last_output = Some(path);
+        let Some(sim) = whole else {
+            self.output_seconds += t0.elapsed().as_secs_f64();
+            return Ok(());
+        };
         self.series.push((sim.time, format!("output/{name}")));
         vtk::write_pvd(&self.dir.join("output.pvd"), &self.series)?;
+        let d = Derived::of(sim);
         let all = frames::frame(sim, &d, &[]);
         for pic in &self.plan.pictures {
             let mut opts = picture::PictureOptions::new(&pic.field);
@@ -177,16 +292,15 @@ impl Writer<'_> {
             }
             atomic::write(&self.dir.join("fragments.csv"), self.fragments.as_bytes())?;
         }
-        self.last_output = Some(path);
         self.output_seconds += t0.elapsed().as_secs_f64();
         Ok(())
     }
 
-    fn record(&mut self, sim: &Simulation) {
+    fn record(&mut self, sim: &Simulation, tally: &Tally) {
         if let Some(track) = &mut self.radius {
             track.record(sim);
         }
-        let t = sim.totals();
+        let t = &tally.totals;
         let (dt, limit) = sim.last_dt.map_or((0.0, "none"), |c| (c.dt, c.limit.name()));
         let _ = writeln!(
             self.csv,
@@ -195,17 +309,17 @@ impl Writer<'_> {
             sim.step,
             dt,
             limit,
-            sim.particles.len(),
+            tally.particles,
             t.mass,
             t.momentum_x,
             t.momentum_y,
             t.kinetic,
             t.internal,
             t.energy(),
-            sim.cloud_counts.inserted,
-            sim.cloud_counts.removed,
-            sim.degenerate_stencils,
-            sim.floor_energy,
+            tally.inserted,
+            tally.removed,
+            tally.degenerate_stencils,
+            tally.floor_energy,
             t.gravitational,
             t.magnetic,
             t.driven,
@@ -262,6 +376,18 @@ impl RunPlan {
 
 /// Runs to the plan's end time in `dir`, from a new simulation or a checkpoint.
 pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Result<RunSummary> {
+    run_with(start, plan, dir, verbosity, &mut Single)
+}
+
+/// [`run`] with its steps taken by `crew`: on a distributed run's leader, the summary
+/// holds the whole cloud; elsewhere only the rank's share.
+pub fn run_with(
+    start: Start,
+    plan: &RunPlan,
+    dir: &Path,
+    verbosity: Verbosity,
+    crew: &mut dyn Crew,
+) -> Result<RunSummary> {
     let started = SystemTime::now();
     let wall = Instant::now();
     let mut w = Writer {
@@ -274,26 +400,37 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
         last_output: None,
         radius: None,
     };
-    let (mut sim, mut next, initial) = match start {
+    let (mut sim, mut next, resumed) = match start {
         Start::Resume(state) => {
             w.series = state.series;
             w.csv = state.csv;
             w.fragments = state.fragments;
             w.radius = state.radius;
-            (Simulation::restart(state.sim), state.next_output, state.initial)
+            (Simulation::restart(state.sim), state.next_output, Some(state.initial))
         }
-        Start::Fresh(sim) => {
-            atomic::write(&dir.join("scenario.toml"), plan.scenario_text.as_bytes())?;
-            w.record(&sim);
-            // The track records its first row as it starts.
-            w.radius = RadiusTrack::of(&sim);
-            w.output(&sim)?;
-            let initial = sim.totals();
-            (sim, 0, initial)
+        Start::Fresh(sim) => (sim, 0, None),
+    };
+    crew.share(&mut sim)?;
+    let initial = match resumed {
+        Some(initial) => initial,
+        None => {
+            let tally = crew.tally(&sim);
+            if let Some(whole) = crew.whole(&sim) {
+                atomic::write(&dir.join("scenario.toml"), plan.scenario_text.as_bytes())?;
+                w.record(&sim, &tally);
+                // The track records its first row as it starts.
+                w.radius = RadiusTrack::of(&whole);
+                w.output(&sim, Some(&whole), crew.piece())?;
+            } else {
+                w.output(&sim, None, crew.piece())?;
+            }
+            tally.totals
         }
     };
+    let leader = crew.leader();
     let mut next_checkpoint = plan.checkpoint_every.map(|dt| (sim.time / dt).floor() * dt + dt);
-    let tty = std::io::stderr().is_terminal() && verbosity != Verbosity::Quiet;
+    let tty = leader && std::io::stderr().is_terminal() && verbosity != Verbosity::Quiet;
+    let verbosity = if leader { verbosity } else { Verbosity::Quiet };
     let bar = if tty {
         let b = ProgressBar::new(1000);
         b.set_style(
@@ -310,11 +447,14 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
     let steps0 = sim.step;
     while next < plan.output_times.len() {
         let stop = plan.output_times[next];
-        let report = match sim.step(stop) {
+        let report = match crew.step(&mut sim, stop) {
             Ok(r) => r,
             Err(e) => {
                 let d = Derived::of(&sim);
-                let failure = dir.join("failure.vtp");
+                let failure = match crew.piece() {
+                    None => dir.join("failure.vtp"),
+                    Some((rank, _)) => dir.join(format!("failure_{rank:04}.vtp")),
+                };
                 let _ = vtk::write_vtp(&failure, &frames::frame(&sim, &d, &[]));
                 bar.abandon();
                 let last = w.last_output.as_ref().map_or("none".into(), |p| p.display().to_string());
@@ -324,24 +464,30 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
                 );
             }
         };
-        w.record(&sim);
+        let tally = crew.tally(&sim);
+        if leader {
+            w.record(&sim, &tally);
+        }
         if sim.time >= stop {
-            w.output(&sim)?;
+            let whole = crew.whole(&sim);
+            w.output(&sim, whole.as_deref(), crew.piece())?;
             next += 1;
         }
         let due = next_checkpoint.is_some_and(|t| sim.time >= t);
-        let interrupted = STOP.load(Ordering::SeqCst);
+        let interrupted = crew.any(STOP.load(Ordering::SeqCst));
         if due || interrupted {
-            let state = RunState {
-                sim: sim.checkpoint(),
-                series: w.series.clone(),
-                csv: w.csv.clone(),
-                fragments: w.fragments.clone(),
-                next_output: next,
-                initial,
-                radius: w.radius.clone(),
-            };
-            write_checkpoint(dir, &state)?;
+            if let Some(whole) = crew.whole(&sim) {
+                let state = RunState {
+                    sim: whole.checkpoint(),
+                    series: w.series.clone(),
+                    csv: w.csv.clone(),
+                    fragments: w.fragments.clone(),
+                    next_output: next,
+                    initial,
+                    radius: w.radius.clone(),
+                };
+                write_checkpoint(dir, &state)?;
+            }
             if let (Some(t), Some(dt)) = (next_checkpoint.as_mut(), plan.checkpoint_every) {
                 while *t <= sim.time {
                     *t += dt;
@@ -360,7 +506,7 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
             rate,
             report.dt.dt,
             report.dt.limit.name(),
-            sim.particles.len()
+            tally.particles
         );
         if tty {
             bar.set_position((1000.0 * frac) as u64);
@@ -373,13 +519,29 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
         }
     }
     bar.finish_and_clear();
-    let totals = sim.totals();
+    let tally = crew.tally(&sim);
+    let totals = tally.totals;
+    let wall_seconds = wall.elapsed().as_secs_f64();
+    let shared = crew.report();
+    let Some(whole) = crew.whole(&sim) else {
+        return Ok(RunSummary {
+            dir: dir.to_path_buf(),
+            steps: sim.step,
+            wall_seconds,
+            totals,
+            ending,
+            particles: sim.particles,
+        });
+    };
+    let ranks = crew.piece().map_or(1, |(_, n)| n);
+    // The leader's own phases: a distributed run's whole cloud was gathered, not stepped.
+    let phase_seconds = sim.times.clone();
+    let sim = whole.into_owned();
     atomic::write(&dir.join("diagnostics.csv"), w.csv.as_bytes())?;
     conservation_plot(dir, &w.csv)?;
     if let Some(track) = &w.radius {
         track.write(dir, &sim, plan.end_time)?;
     }
-    let wall_seconds = wall.elapsed().as_secs_f64();
     let manifest = serde_json::json!({
         "hefp_version": env!("CARGO_PKG_VERSION"),
         "ending": if ending == Ending::Finished { "finished" } else { "interrupted (resume with hefp run --restart)" },
@@ -388,10 +550,12 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
         "started": humantime::format_rfc3339_seconds(started).to_string(),
         "finished": humantime::format_rfc3339_seconds(SystemTime::now()).to_string(),
         "threads": rayon::current_num_threads(),
+        "ranks": ranks,
+        "distributed": shared,
         "steps": sim.step,
         "particles": sim.particles.len(),
         "wall_seconds": { "total": wall_seconds, "stepping": wall_seconds - w.output_seconds, "output": w.output_seconds },
-        "phase_seconds": sim.times,
+        "phase_seconds": phase_seconds,
         "final": {
             "time_s": sim.time,
             "mass": totals.mass,
@@ -407,9 +571,9 @@ pub fn run(start: Start, plan: &RunPlan, dir: &Path, verbosity: Verbosity) -> Re
             "energy_drift_relative": (totals.balance() - initial.balance())
                 / if totals.driven == 0.0 { initial.energy() } else { initial.energy().abs().max(totals.driven.abs()) },
             "mass_drift_relative": (totals.mass - initial.mass) / initial.mass,
-            "inserted": sim.cloud_counts.inserted,
-            "removed": sim.cloud_counts.removed,
-            "floor_energy_J": sim.floor_energy,
+            "inserted": tally.inserted,
+            "removed": tally.removed,
+            "floor_energy_J": tally.floor_energy,
         }
     });
     atomic::write(&dir.join("manifest.json"), serde_json::to_string_pretty(&manifest)?.as_bytes())?;
