@@ -2,6 +2,8 @@
 //! verification and benchmarks.
 
 pub mod bench;
+#[cfg(feature = "mpi")]
+pub mod distributed;
 pub mod frames;
 pub mod materials;
 pub mod ordnance;

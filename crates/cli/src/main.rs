@@ -3,7 +3,8 @@
 
 use anyhow::{anyhow, Result};
 use clap::{Parser, Subcommand};
-use hefp::run::{self, RunPlan, Start, Verbosity};
+use hefp::run::{self, Crew, RunPlan, Start, Verbosity};
+use hefp_core::Simulation;
 use hefp_scenario::Scenario;
 use std::path::{Path, PathBuf};
 
@@ -102,10 +103,35 @@ fn main() {
     } else {
         Verbosity::Normal
     };
+    // Started by mpirun on several ranks (the `mpi` feature), a run is distributed.
+    #[cfg(feature = "mpi")]
+    let universe = hefp::distributed::launched();
+    #[cfg(feature = "mpi")]
+    let (mut crew, leader): (Box<dyn Crew>, bool) = match universe.as_ref().map(hefp::distributed::Ranks::of) {
+        Some(ranks) => {
+            let leader = ranks.leader();
+            (Box::new(ranks), leader)
+        }
+        None => (Box::new(run::Single), true),
+    };
+    #[cfg(not(feature = "mpi"))]
+    let (mut crew, leader): (Box<dyn Crew>, bool) = (Box::new(run::Single), true);
+    // Several copies of a build without MPI would each run the whole scenario into
+    // the same directory.
+    #[cfg(not(feature = "mpi"))]
+    if std::env::var("OMPI_COMM_WORLD_SIZE").or_else(|_| std::env::var("PMI_SIZE")).is_ok_and(|n| n != "1") {
+        if std::env::var("OMPI_COMM_WORLD_RANK").or_else(|_| std::env::var("PMI_RANK")).is_ok_and(|r| r == "0") {
+            eprintln!("error: this hefp was built without MPI: build it with `cargo build --release --features mpi` to run it on several ranks");
+        }
+        std::process::exit(2);
+    }
+    let verbosity = if leader { verbosity } else { Verbosity::Quiet };
     let result = match cli.command {
-        None => run_scenario(None, Path::new("runs"), verbosity),
-        Some(Command::Run { restart: Some(dir), .. }) => restart(&dir, verbosity),
-        Some(Command::Run { file, out, restart: None }) => run_scenario(file.as_deref(), &out, verbosity),
+        None => run_scenario(None, Path::new("runs"), verbosity, crew.as_mut()),
+        Some(Command::Run { restart: Some(dir), .. }) => restart(&dir, verbosity, crew.as_mut()),
+        Some(Command::Run { file, out, restart: None }) => {
+            run_scenario(file.as_deref(), &out, verbosity, crew.as_mut())
+        }
         Some(Command::Check { file }) => check(&file),
         Some(Command::Verify { out, quick, only }) => hefp::verify::run(&out, quick, only.as_deref()),
         Some(Command::Bench { sizes, steps, problems, threads }) => {
@@ -120,7 +146,10 @@ fn main() {
         }
     };
     if let Err(e) = result {
-        eprintln!("error: {e:#}");
+        // The ranks of a distributed run fail together: the leader says why.
+        if leader {
+            eprintln!("error: {e:#}");
+        }
         std::process::exit(2);
     }
 }
@@ -139,14 +168,17 @@ fn check(file: &Path) -> Result<()> {
     Ok(())
 }
 
-fn run_scenario(file: Option<&Path>, out: &Path, verbosity: Verbosity) -> Result<()> {
+fn run_scenario(file: Option<&Path>, out: &Path, verbosity: Verbosity, crew: &mut dyn Crew) -> Result<()> {
     let scenario = load(file)?;
     let plan = RunPlan::from_scenario(&scenario);
     let sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
-    let dir = run::new_run_dir(out, &plan.name)?;
+    crew.check(&sim)?;
+    let made = if crew.leader() { run::new_run_dir(out, &plan.name)?.display().to_string() } else { String::new() };
+    let dir = PathBuf::from(crew.leader_says(made));
     if verbosity != Verbosity::Quiet {
+        let ranks = crew.piece().map_or(String::new(), |(_, n)| format!(" x {n} ranks"));
         eprintln!(
-            "hefp {}: scenario `{}`, {} particles, {} threads -> {}",
+            "hefp {}: scenario `{}`, {} particles, {} threads{ranks} -> {}",
             env!("CARGO_PKG_VERSION"),
             plan.name,
             sim.particles.len(),
@@ -154,13 +186,14 @@ fn run_scenario(file: Option<&Path>, out: &Path, verbosity: Verbosity) -> Result
             dir.display()
         );
     }
-    finish(run::run(Start::Fresh(sim), &plan, &dir, verbosity)?, verbosity)
+    finish(run::run_with(Start::Fresh(sim), &plan, &dir, verbosity, crew)?, verbosity)
 }
 
-fn restart(dir: &Path, verbosity: Verbosity) -> Result<()> {
+fn restart(dir: &Path, verbosity: Verbosity, crew: &mut dyn Crew) -> Result<()> {
     let scenario = Scenario::load(&dir.join("scenario.toml")).map_err(|e| anyhow!("{e}"))?;
     let plan = RunPlan::from_scenario(&scenario);
     let state = run::load_checkpoint(dir)?;
+    crew.check(&Simulation::restart(state.sim.clone()))?;
     if verbosity != Verbosity::Quiet {
         eprintln!(
             "hefp {}: resuming `{}` at t = {:e} s (step {}) in {}",
@@ -171,7 +204,7 @@ fn restart(dir: &Path, verbosity: Verbosity) -> Result<()> {
             dir.display()
         );
     }
-    finish(run::run(Start::Resume(state), &plan, dir, verbosity)?, verbosity)
+    finish(run::run_with(Start::Resume(state), &plan, dir, verbosity, crew)?, verbosity)
 }
 
 fn finish(summary: run::RunSummary, verbosity: Verbosity) -> Result<()> {

@@ -54,11 +54,15 @@ pub struct Tally {
 /// distributed run, each with its share of the cloud (`crate::distributed`, the `mpi`
 /// feature). Every rank calls every method at the same point of the run.
 pub trait Crew {
+    /// Why the crew cannot run `sim`, if it cannot (before the run directory is made).
+    fn check(&self, _sim: &Simulation) -> Result<()> {
+        Ok(())
+    }
     /// Keeps this rank's share of the whole cloud `sim` holds as the run starts, or
     /// says why the ranks cannot run it.
     fn share(&mut self, sim: &mut Simulation) -> Result<()>;
     /// The leader's `text`, on every rank (where the leader put the run directory).
-    fn from_leader(&mut self, text: String) -> String;
+    fn leader_says(&mut self, text: String) -> String;
     /// One step of the whole cloud.
     fn step(&mut self, sim: &mut Simulation, stop: f64) -> Result<hefp_core::StepReport>;
     /// The whole cloud's totals and counts.
@@ -66,6 +70,9 @@ pub trait Crew {
     /// The whole cloud as one simulation, on the leader alone (the one that writes
     /// the run's files); `None` elsewhere.
     fn whole<'a>(&mut self, sim: &'a Simulation) -> Option<std::borrow::Cow<'a, Simulation>>;
+    /// Leaves only this rank's own particles in `sim` (its halo dropped), for an
+    /// output of its share.
+    fn own_only(&mut self, _sim: &mut Simulation) {}
     /// What the manifest records of how the run was shared out (collective).
     fn report(&mut self) -> serde_json::Value;
     /// Whether `flag` holds on any rank.
@@ -86,7 +93,7 @@ impl Crew for Single {
         Ok(())
     }
 
-    fn from_leader(&mut self, text: String) -> String {
+    fn leader_says(&mut self, text: String) -> String {
         text
     }
 
@@ -469,6 +476,7 @@ pub fn run_with(
             w.record(&sim, &tally);
         }
         if sim.time >= stop {
+            crew.own_only(&mut sim);
             let whole = crew.whole(&sim);
             w.output(&sim, whole.as_deref(), crew.piece())?;
             next += 1;
@@ -519,6 +527,7 @@ pub fn run_with(
         }
     }
     bar.finish_and_clear();
+    crew.own_only(&mut sim);
     let tally = crew.tally(&sim);
     let totals = tally.totals;
     let wall_seconds = wall.elapsed().as_secs_f64();
@@ -535,7 +544,7 @@ pub fn run_with(
     };
     let ranks = crew.piece().map_or(1, |(_, n)| n);
     // The leader's own phases: a distributed run's whole cloud was gathered, not stepped.
-    let phase_seconds = sim.times.clone();
+    let phase_seconds = sim.times;
     let sim = whole.into_owned();
     atomic::write(&dir.join("diagnostics.csv"), w.csv.as_bytes())?;
     conservation_plot(dir, &w.csv)?;

@@ -912,6 +912,7 @@ impl Simulation {
         self.domain.reflect(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
         self.domain.keep_off_sides(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy, &p.h);
         self.domain.enforce(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
+        team.renew_halo(&mut self.particles, self.numerics.search_factor);
         lap(&mut self.times.integrate, start);
         self.end_of_step_cells();
         let start = Instant::now();

@@ -25,6 +25,11 @@ pub trait Team {
 
     /// Every rank's `counts` summed, in place.
     fn sum(&mut self, counts: &mut [u64]);
+
+    /// At the end of a step, before its last cells: the halo of `particles` (their
+    /// search radii `search_factor` spacings) afresh from the particles' own ranks, so
+    /// that the cells the step ends with serve the next step too.
+    fn renew_halo(&mut self, _particles: &mut Particles, _search_factor: f64) {}
 }
 
 /// A run on one machine: its own choice is everyone's.

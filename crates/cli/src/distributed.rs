@@ -1,0 +1,539 @@
+//! Distributed runs over MPI (the `mpi` feature): `mpirun -n N hefp run scenario.toml`.
+//!
+//! **Decomposition.** Every `reorder_every` steps the particles are put in Morton order
+//! over the whole cloud's bounding box ([`hefp_core::order`]), and the curve is cut
+//! into one range per rank, of equal measured cost: each rank weighs its particles by
+//! the wall time per particle-step it measured since the last cut, the weights are
+//! summed over ranks in 2¹⁶ ranges of the curve, and the cuts fall where the running
+//! sum passes each rank's share. A rank owns the particles of its range until the next
+//! cut (they move; the cut follows them), so where particles crowd (a jet, ejecta) the
+//! ranges shrink there at the next cut. Particles change rank (migrate) at the cuts.
+//!
+//! **Halo.** A rank holds every other rank's particles within [`HALO_LAYERS`] squares
+//! of side `R` (the longest search radius of any particle) of its own, and steps them
+//! with its own: the two-stage step reaches a particle's neighbours' neighbours' cells
+//! twice over, and the halo is deep enough that its own particles come out as they
+//! would for the whole cloud (two squares suffice for the tests' problems, three for
+//! all of them: four are taken). The halo is received afresh once a step, after the
+//! corrector and before the cells the step ends with, which then serve the next step
+//! as well: one exchange and two cell builds a step, as on one machine.
+//!
+//! **Same bits.** The particles are always in the cloud's order `(order, id)`
+//! ([`hefp_core::Particles::order`]); a rank's share and halo, sorted the same way, keep
+//! the relative order of the whole cloud, so every tie-break and every sum over a
+//! particle's neighbours and faces goes as for the whole cloud. The cells are cut from
+//! a grid on a lattice every rank shares ([`Simulation::shared_grid`]), sized from the
+//! whole cloud's spacings every 20 steps. The step's length is the least of every
+//! rank's choice ([`hefp_core::team::Team`]); the totals are summed rank after rank,
+//! each continuing the sum where the previous left it, in the cloud's order. So any
+//! number of ranks, one (`mpirun -n 1`) included, gives the same bits, diagnostics
+//! and all. A build without MPI lays the cells' grid over its own points instead: its
+//! cells agree with these to round-off, not to the bit, and a run's round-off grows
+//! where the flow is unstable (a particle cloud's free surface is, at the scale of a
+//! spacing), so the two part by more than round-off over a long run.
+//!
+//! **Output.** Each rank writes its share of a frame as `output/NNNNNN_RRRR.vtp`, and
+//! the leader (rank 0) the `output/NNNNNN.pvtp` that joins them and the `.pvd` series.
+//! The leader gathers the whole cloud for the pictures, fragments and checkpoints: a
+//! checkpoint is one file, the same as one machine's, and restarts on any number of
+//! ranks (or on one machine).
+//!
+//! **Not distributed yet** (refused with a message before the run starts): gravity
+//! (the self-gravity sums are global), MHD (its implicit solves and the drive's
+//! exterior), periodic sides, and particle insertion (`split_ratio`).
+
+use crate::run::{Crew, Tally};
+use anyhow::{bail, Result};
+use hefp_core::boundary::SideKind;
+use hefp_core::diagnostics::Totals;
+use hefp_core::team::Team;
+use hefp_core::timestep::{Choice, Limit};
+use hefp_core::{Particles, Simulation, StepReport};
+use mpi::collective::SystemOperation;
+use mpi::datatype::{Partition, PartitionMut};
+use mpi::topology::SimpleCommunicator;
+use mpi::traits::*;
+use mpi::Count;
+use std::borrow::Cow;
+use std::collections::HashSet;
+use std::time::Instant;
+
+/// Depth of the halo, in squares of the longest search radius.
+pub const HALO_LAYERS: i64 = 4;
+
+/// Ranges of the curve the cost is summed over to cut it.
+const BINS: usize = 1 << 16;
+
+/// The ranks of a distributed run, as a [`Crew`] of the run driver.
+pub struct Ranks {
+    world: SimpleCommunicator,
+    rank: usize,
+    size: usize,
+    /// Measured wall time per particle-step of this rank since the last cut (s).
+    cost: f64,
+    cost_steps: u64,
+    cost_seconds: f64,
+    /// Largest and mean particle count of the ranks at the last cut.
+    balance: (u64, f64),
+    /// Since the start: steps, own particle-steps, halo particle-steps and words this
+    /// rank sent.
+    steps: u64,
+    own_steps: u64,
+    halo_steps: u64,
+    words_sent: u64,
+    /// Whether the particles hold a halo from their ranks' latest states, and how many
+    /// they were when it came (a merge after it leaves it stale).
+    halo_fresh: bool,
+    halo_count: usize,
+}
+
+/// Why a scenario cannot run on several ranks yet, if it cannot.
+fn unsupported(sim: &Simulation) -> Option<&'static str> {
+    if sim.gravity.is_some() {
+        Some("gravity is not distributed yet: run it on one machine (without mpirun)")
+    } else if sim.mhd.is_some() {
+        Some("MHD is not distributed yet: run it on one machine (without mpirun)")
+    } else if sim.domain.sides.contains(&SideKind::Periodic) {
+        Some("periodic sides are not distributed yet: run it on one machine (without mpirun)")
+    } else if sim.numerics.cloud.split_ratio > 0.0 {
+        Some("particle insertion (numerics.cloud.split_ratio) is not distributed yet: run it on one machine (without mpirun)")
+    } else {
+        None
+    }
+}
+
+/// MPI, when this process was started by `mpirun` (the universe ends MPI when dropped).
+pub fn launched() -> Option<mpi::environment::Universe> {
+    let started = ["OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"].iter().any(|v| std::env::var_os(v).is_some());
+    if !started {
+        return None;
+    }
+    mpi::initialize_with_threading(mpi::Threading::Funneled).map(|(universe, _)| universe)
+}
+
+impl Ranks {
+    /// The ranks of `universe`'s world (one or more: `mpirun -n 1` runs the
+    /// distributed engine on one rank, to the bits of any number of them).
+    pub fn of(universe: &mpi::environment::Universe) -> Ranks {
+        Ranks::new(universe.world())
+    }
+
+    pub fn new(world: SimpleCommunicator) -> Ranks {
+        let (rank, size) = (world.rank() as usize, world.size() as usize);
+        Ranks {
+            world,
+            rank,
+            size,
+            cost: 1.0,
+            cost_steps: 0,
+            cost_seconds: 0.0,
+            balance: (0, 0.0),
+            steps: 0,
+            own_steps: 0,
+            halo_steps: 0,
+            words_sent: 0,
+            halo_fresh: false,
+            halo_count: 0,
+        }
+    }
+
+    /// The leader's `value`, on every rank.
+    fn broadcast_string(&self, value: String) -> String {
+        let root = self.world.process_at_rank(0);
+        let mut len = value.len() as u64;
+        root.broadcast_into(&mut len);
+        let mut bytes = if self.rank == 0 { value.into_bytes() } else { vec![0u8; len as usize] };
+        root.broadcast_into(&mut bytes[..]);
+        String::from_utf8(bytes).unwrap_or_default()
+    }
+
+    /// The first failing rank's message, on every rank, if any failed.
+    pub fn first_error(&self, mine: Option<String>) -> Option<String> {
+        let bytes = mine.map(|m| format!("rank {}: {m}", self.rank).into_bytes()).unwrap_or_default();
+        let (all, counts) = self.all_gather(&bytes);
+        let mut start = 0;
+        for c in counts {
+            if c > 0 {
+                return Some(String::from_utf8_lossy(&all[start..start + c]).into_owned());
+            }
+            start += c;
+        }
+        None
+    }
+
+    /// Every rank's `mine`, concatenated in rank order, and how many each gave.
+    fn all_gather<T: Equivalence + Copy + Default>(&self, mine: &[T]) -> (Vec<T>, Vec<usize>) {
+        let mut counts = vec![0 as Count; self.size];
+        self.world.all_gather_into(&(mine.len() as Count), &mut counts[..]);
+        let displs = displacements(&counts);
+        let mut all = buffer(counts.iter().map(|&c| c as usize).sum());
+        let mine = owned(mine);
+        let mut part = PartitionMut::new(&mut all[..], &counts[..], &displs[..]);
+        self.world.all_gather_varcount_into(&mine[..], &mut part);
+        (all, counts.iter().map(|&c| c as usize).collect())
+    }
+
+    /// Sends `out[r]` to rank r; what every rank sent here, in rank order.
+    fn all_to_all(&mut self, out: &[Vec<u64>]) -> Vec<u64> {
+        self.words_sent += out.iter().map(|v| v.len() as u64).sum::<u64>();
+        let send_counts: Vec<Count> = out.iter().map(|v| v.len() as Count).collect();
+        let mut recv_counts = vec![0 as Count; self.size];
+        self.world.all_to_all_into(&send_counts[..], &mut recv_counts[..]);
+        let flat = owned(&out.concat());
+        let (sd, rd) = (displacements(&send_counts), displacements(&recv_counts));
+        let mut back = buffer(recv_counts.iter().map(|&c| c as usize).sum());
+        let send = Partition::new(&flat[..], &send_counts[..], &sd[..]);
+        let mut recv = PartitionMut::new(&mut back[..], &recv_counts[..], &rd[..]);
+        self.world.all_to_all_varcount_into(&send, &mut recv);
+        back
+    }
+
+    fn max(&self, v: f64) -> f64 {
+        let mut out = 0.0;
+        self.world.all_reduce_into(&v, &mut out, SystemOperation::max());
+        out
+    }
+
+    fn sum_u64(&self, v: [u64; 4]) -> [u64; 4] {
+        let mut out = [0u64; 4];
+        self.world.all_reduce_into(&v[..], &mut out[..], SystemOperation::sum());
+        out
+    }
+
+    /// Cuts the curve anew by cost and sends every particle to its range's rank.
+    fn rebalance(&mut self, sim: &mut Simulation) {
+        drop_halo(&mut sim.particles);
+        self.halo_fresh = false;
+        if self.cost_steps > 0 {
+            self.cost = self.cost_seconds / self.cost_steps as f64;
+        }
+        (self.cost_steps, self.cost_seconds) = (0, 0.0);
+        let p = &sim.particles;
+        let mut bins = vec![0.0f64; BINS];
+        for &k in &p.order {
+            bins[((k >> 16) as usize).min(BINS - 1)] += self.cost;
+        }
+        let mut summed = vec![0.0f64; BINS];
+        self.world.all_reduce_into(&bins[..], &mut summed[..], SystemOperation::sum());
+        let total: f64 = summed.iter().sum();
+        // cuts[r]: the first bin of rank r.
+        let mut cuts = vec![0usize; self.size + 1];
+        let (mut running, mut r) = (0.0, 1);
+        for (b, w) in summed.iter().enumerate() {
+            while r < self.size && running >= total * r as f64 / self.size as f64 {
+                cuts[r] = b;
+                r += 1;
+            }
+            running += w;
+        }
+        for c in cuts.iter_mut().skip(r) {
+            *c = BINS;
+        }
+        cuts[self.size] = BINS;
+        let owner = |k: u64| cuts[1..].partition_point(|&c| c <= ((k >> 16) as usize).min(BINS - 1));
+        let mut out = vec![Vec::new(); self.size];
+        let leave: Vec<bool> = (0..p.len())
+            .map(|i| {
+                let r = owner(p.order[i]);
+                if r != self.rank {
+                    p.pack(i, &mut out[r]);
+                }
+                r != self.rank
+            })
+            .collect();
+        let back = self.all_to_all(&out);
+        let p = &mut sim.particles;
+        p.retain(&leave);
+        for words in back.chunks_exact(Particles::PACKED_WORDS) {
+            p.push_packed(words, false);
+        }
+        sort(p);
+        let counts = self.all_gather(&[p.len() as u64]).0;
+        self.balance =
+            (counts.iter().copied().max().unwrap_or(0), counts.iter().sum::<u64>() as f64 / self.size as f64);
+    }
+
+    /// Receives the halo: every other rank's particles within [`HALO_LAYERS`] squares
+    /// of this rank's own.
+    fn exchange_halo(&mut self, p: &mut Particles, search_factor: f64) {
+        drop_halo(p);
+        let reach = search_factor * p.h.iter().copied().fold(0.0, f64::max);
+        let side = self.max(reach);
+        let square = |i: usize| ((p.x[i] / side).floor() as i64, (p.y[i] / side).floor() as i64);
+        let mut mine: Vec<(i64, i64)> = (0..p.len()).map(square).collect();
+        mine.sort_unstable();
+        mine.dedup();
+        let words: Vec<u64> = mine.iter().flat_map(|&(a, b)| [a as u64, b as u64]).collect();
+        let (all, counts) = self.all_gather(&words);
+        let mut out = vec![Vec::new(); self.size];
+        let mut start = 0;
+        for (r, &c) in counts.iter().enumerate() {
+            let theirs = &all[start..start + c];
+            start += c;
+            if r == self.rank {
+                continue;
+            }
+            let mut near: HashSet<(i64, i64)> = HashSet::new();
+            for q in theirs.chunks_exact(2) {
+                let (a, b) = (q[0] as i64, q[1] as i64);
+                for da in -HALO_LAYERS..=HALO_LAYERS {
+                    for db in -HALO_LAYERS..=HALO_LAYERS {
+                        near.insert((a + da, b + db));
+                    }
+                }
+            }
+            for i in 0..p.len() {
+                if near.contains(&square(i)) {
+                    p.pack(i, &mut out[r]);
+                }
+            }
+        }
+        let back = self.all_to_all(&out);
+        for words in back.chunks_exact(Particles::PACKED_WORDS) {
+            p.push_packed(words, true);
+        }
+        sort(p);
+        self.halo_fresh = true;
+        self.halo_count = p.len();
+    }
+
+    /// The whole cloud's particles, on the leader, in the cloud's order.
+    fn gather(&self, p: &Particles) -> Option<Particles> {
+        let mut words = Vec::with_capacity((p.len() * Particles::PACKED_WORDS).max(1));
+        for i in (0..p.len()).filter(|&i| !p.halo[i]) {
+            p.pack(i, &mut words);
+        }
+        let root = self.world.process_at_rank(0);
+        let n = words.len() as Count;
+        if self.rank == 0 {
+            let mut counts = vec![0 as Count; self.size];
+            root.gather_into_root(&n, &mut counts[..]);
+            let displs = displacements(&counts);
+            let mut all = buffer(counts.iter().map(|&c| c as usize).sum());
+            let mut part = PartitionMut::new(&mut all[..], &counts[..], &displs[..]);
+            root.gather_varcount_into_root(&words[..], &mut part);
+            let mut whole = Particles { next_id: p.next_id, ..Particles::default() };
+            for w in all.chunks_exact(Particles::PACKED_WORDS) {
+                whole.push_packed(w, false);
+            }
+            sort(&mut whole);
+            Some(whole)
+        } else {
+            root.gather_into(&n);
+            root.gather_varcount_into(&words[..]);
+            None
+        }
+    }
+}
+
+/// A buffer of `n` elements for MPI that is never a dangling pointer, even empty: Open
+/// MPI reads the address 1 (an empty `Vec<u8>`'s) as `MPI_IN_PLACE`.
+fn buffer<T: Copy + Default>(n: usize) -> Vec<T> {
+    let mut v = Vec::with_capacity(n.max(1));
+    v.resize(n, T::default());
+    v
+}
+
+/// `items` in a [`buffer`].
+fn owned<T: Copy + Default>(items: &[T]) -> Vec<T> {
+    let mut v = buffer(0);
+    v.extend_from_slice(items);
+    v
+}
+
+/// Drops the halo particles.
+fn drop_halo(p: &mut Particles) {
+    if p.halo.contains(&true) {
+        let halo = p.halo.clone();
+        p.retain(&halo);
+    }
+}
+
+/// Offsets of consecutive blocks of `counts`.
+fn displacements(counts: &[Count]) -> Vec<Count> {
+    counts.iter().scan(0, |acc, &c| Some(std::mem::replace(acc, *acc + c))).collect()
+}
+
+/// Puts the particles in the cloud's order.
+fn sort(p: &mut Particles) {
+    let order = hefp_core::order::sorted_order(&p.order, &p.id);
+    p.permute(&order);
+}
+
+const LIMITS: [Limit; 7] =
+    [Limit::Courant, Limit::Volume, Limit::Energy, Limit::Side, Limit::Growth, Limit::Drive, Limit::Output];
+
+impl Team for Ranks {
+    fn bounds(&mut self, b: [f64; 4]) -> [f64; 4] {
+        let mine = [b[0], b[1], -b[2], -b[3]];
+        let mut out = [0.0; 4];
+        self.world.all_reduce_into(&mine[..], &mut out[..], SystemOperation::min());
+        [out[0], out[1], -out[2], -out[3]]
+    }
+
+    fn sum(&mut self, counts: &mut [u64]) {
+        let mine = owned(counts);
+        self.world.all_reduce_into(&mine[..], counts, SystemOperation::sum());
+    }
+
+    fn renew_halo(&mut self, particles: &mut Particles, search_factor: f64) {
+        self.exchange_halo(particles, search_factor);
+    }
+
+    fn agree_step(&mut self, local: Choice, p: &Particles) -> Choice {
+        let (order, id) = local.particle.map_or((u64::MAX, u64::MAX), |i| (p.order[i], p.id[i]));
+        let code = LIMITS.iter().position(|&l| l == local.limit).unwrap_or(0) as u64;
+        let mine = [local.dt.to_bits(), (local.limit == Limit::Side) as u64, order, id, code];
+        let mut all = vec![0u64; 5 * self.size];
+        self.world.all_gather_into(&mine[..], &mut all[..]);
+        let key = |r: usize| {
+            let q = &all[5 * r..5 * r + 5];
+            (f64::from_bits(q[0]), q[1], q[2], q[3])
+        };
+        let best = (0..self.size)
+            .min_by(|&a, &b| {
+                let (ka, kb) = (key(a), key(b));
+                ka.0.total_cmp(&kb.0).then(ka.1.cmp(&kb.1)).then(ka.2.cmp(&kb.2)).then(ka.3.cmp(&kb.3))
+            })
+            .unwrap_or(self.rank);
+        let q = &all[5 * best..5 * best + 5];
+        Choice {
+            dt: f64::from_bits(q[0]),
+            limit: LIMITS[q[4] as usize],
+            particle: if best == self.rank { local.particle } else { None },
+        }
+    }
+}
+
+impl Crew for Ranks {
+    fn check(&self, sim: &Simulation) -> Result<()> {
+        match unsupported(sim) {
+            Some(why) => bail!("{why}"),
+            None => Ok(()),
+        }
+    }
+
+    fn share(&mut self, sim: &mut Simulation) -> Result<()> {
+        self.check(sim)?;
+        sim.shared_grid = true;
+        // Every rank built (or read) the whole cloud: each keeps a run of it in the
+        // cloud's order, until the first cut.
+        let n = sim.particles.len();
+        let (lo, hi) = (n * self.rank / self.size, n * (self.rank + 1) / self.size);
+        let leave: Vec<bool> = (0..n).map(|i| i < lo || i >= hi).collect();
+        sim.particles.retain(&leave);
+        Ok(())
+    }
+
+    fn leader_says(&mut self, text: String) -> String {
+        self.broadcast_string(text)
+    }
+
+    fn step(&mut self, sim: &mut Simulation, stop: f64) -> Result<StepReport> {
+        let start = Instant::now();
+        if sim.prepare(self) {
+            self.rebalance(sim);
+        }
+        // A merge since the halo came (the step's upkeep) may have left it stale.
+        let fresh = self.halo_fresh && sim.particles.len() == self.halo_count;
+        if self.any(!fresh) {
+            self.exchange_halo(&mut sim.particles, sim.numerics.search_factor);
+        }
+        let held = sim.particles.halo.iter().filter(|&&h| h).count() as u64;
+        // The step ends with a fresh halo (Team::renew_halo), kept for the next one.
+        let result = sim.step_with(stop, self);
+        let failed = self.first_error(result.as_ref().err().map(|e| e.to_string()));
+        self.steps += 1;
+        self.own_steps += sim.particles.len() as u64 - held;
+        self.halo_steps += held;
+        self.cost_steps += sim.particles.halo.iter().filter(|&&h| !h).count() as u64;
+        self.cost_seconds += start.elapsed().as_secs_f64();
+        match (result, failed) {
+            (Ok(r), None) => Ok(r),
+            (Err(e), _) => Err(e.into()),
+            (Ok(_), Some(elsewhere)) => bail!("{elsewhere}"),
+        }
+    }
+
+    fn tally(&mut self, sim: &Simulation) -> Tally {
+        // The totals rank after rank: each continues the sum where the one before it
+        // stopped, as one machine sums the cloud in its order.
+        let unpack = |w: &[f64; 7]| Totals {
+            mass: w[0],
+            momentum_x: w[1],
+            momentum_y: w[2],
+            kinetic: w[3],
+            internal: w[4],
+            radiation: w[5],
+            magnetic: w[6],
+            ..Totals::default()
+        };
+        let mut words = [0.0f64; 7];
+        if self.rank > 0 {
+            self.world.process_at_rank(self.rank as i32 - 1).receive_into(&mut words[..]);
+        }
+        let t = unpack(&words).adding(&sim.particles);
+        words = [t.mass, t.momentum_x, t.momentum_y, t.kinetic, t.internal, t.radiation, t.magnetic];
+        if self.rank + 1 < self.size {
+            self.world.process_at_rank(self.rank as i32 + 1).send(&words[..]);
+        }
+        // Gravity, a drive and radiation are not distributed: their energies are zero.
+        self.world.process_at_rank(self.size as i32 - 1).broadcast_into(&mut words[..]);
+        let totals = unpack(&words);
+        let c = &sim.cloud_counts;
+        let own = sim.particles.halo.iter().filter(|&&h| !h).count() as u64;
+        let [particles, inserted, removed, degenerate_stencils] =
+            self.sum_u64([own, c.inserted, c.removed, sim.degenerate_stencils as u64]);
+        let mut floor_energy = 0.0;
+        self.world.all_reduce_into(&sim.floor_energy, &mut floor_energy, SystemOperation::sum());
+        Tally { totals, particles, inserted, removed, degenerate_stencils, floor_energy }
+    }
+
+    fn whole<'a>(&mut self, sim: &'a Simulation) -> Option<Cow<'a, Simulation>> {
+        let c = &sim.cloud_counts;
+        let [inserted, removed, _, _] = self.sum_u64([c.inserted, c.removed, 0, 0]);
+        let mut floor_energy = 0.0;
+        self.world.all_reduce_into(&sim.floor_energy, &mut floor_energy, SystemOperation::sum());
+        let particles = self.gather(&sim.particles)?;
+        let mut c = sim.checkpoint();
+        c.particles = particles;
+        c.cloud_counts.inserted = inserted;
+        c.cloud_counts.removed = removed;
+        c.floor_energy = floor_energy;
+        let mut whole = Simulation::restart(c);
+        whole.shared_grid = true;
+        whole.rebuild();
+        Some(Cow::Owned(whole))
+    }
+
+    fn report(&mut self) -> serde_json::Value {
+        let mine = [self.own_steps, self.halo_steps, self.words_sent, 0];
+        let [own, halo, words, _] = self.sum_u64(mine);
+        let steps = self.steps.max(1) as f64;
+        serde_json::json!({
+            "halo_per_own_particle": halo as f64 / own.max(1) as f64,
+            "bytes_sent_per_rank_and_step": 8.0 * words as f64 / steps / self.size as f64,
+            "largest_share_over_mean_at_last_cut": self.balance.0 as f64 / self.balance.1.max(1.0),
+            "halo_layers_of_search_radius": HALO_LAYERS,
+        })
+    }
+
+    fn own_only(&mut self, sim: &mut Simulation) {
+        drop_halo(&mut sim.particles);
+        self.halo_fresh = false;
+    }
+
+    fn any(&mut self, flag: bool) -> bool {
+        let mut out = false;
+        self.world.all_reduce_into(&flag, &mut out, SystemOperation::logical_or());
+        out
+    }
+
+    fn leader(&self) -> bool {
+        self.rank == 0
+    }
+
+    fn piece(&self) -> Option<(usize, usize)> {
+        Some((self.rank, self.size))
+    }
+}

@@ -1,0 +1,173 @@
+//! Distributed runs (the `mpi` feature, `mpirun` from Open MPI): a run on 2 and on 3
+//! ranks ends with the bits of the same run on 1, for a gas (Sedov's blast), a solid
+//! with strength (a Taylor anvil, RZ) and a detonation (programmed burn and JWL
+//! products driving a copper disc, RZ); a checkpoint written by 2 ranks restarts on 3
+//! to the bits of the uninterrupted run on 1; each rank writes its piece of every
+//! output and the leader the `.pvtp` that joins them.
+#![cfg(feature = "mpi")]
+
+use hefp::run::{load_checkpoint, RunState};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Runs `hefp args` on `ranks` ranks with mpirun, one thread each (the machine has two
+/// cores), and says what went wrong if it failed.
+fn hefp(ranks: usize, args: &[&str]) {
+    let bin = env!("CARGO_BIN_EXE_hefp");
+    let mut cmd = Command::new("mpirun");
+    cmd.args(["-n", &ranks.to_string(), "--oversubscribe", bin]);
+    let out = cmd
+        .args(args)
+        .arg("--quiet")
+        .env("RAYON_NUM_THREADS", "1")
+        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+        .output()
+        .expect("mpirun and hefp start");
+    assert!(
+        out.status.success(),
+        "hefp {args:?} on {ranks:?} ranks failed:\n{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// Runs the scenario `text` on 1 rank and on each of `ranks`, in `parent/NAME-k`, and
+/// returns the run directories, the one rank's first.
+fn runs(parent: &Path, name: &str, text: &str, ranks: &[usize]) -> Vec<PathBuf> {
+    let file = parent.join(format!("{name}.toml"));
+    std::fs::write(&file, text).expect("scenario written");
+    let mut dirs = Vec::new();
+    for &n in [1].iter().chain(ranks) {
+        let out = parent.join(format!("{name}-{n}"));
+        hefp(n, &["run", file.to_str().expect("utf-8 path"), "--out", out.to_str().expect("utf-8")]);
+        dirs.push(out.join(name));
+    }
+    dirs
+}
+
+/// The particles and the diagnostics (every step's totals, 12 digits) of the newest
+/// checkpoint of two runs are the same, bit for bit.
+fn assert_same(a: &RunState, b: &RunState, what: &str) {
+    assert_eq!((a.sim.step, a.sim.time), (b.sim.step, b.sim.time), "{what}: step and time");
+    let (p, q) = (&a.sim.particles, &b.sim.particles);
+    assert_eq!(p.len(), q.len(), "{what}: particle count");
+    let differ = (0..p.len())
+        .filter(|&i| {
+            p.id[i] != q.id[i]
+                || [p.x[i], p.y[i], p.vx[i], p.vy[i], p.rho[i], p.e[i], p.h[i], p.sxx[i], p.eps_p[i], p.burn[i]]
+                    != [q.x[i], q.y[i], q.vx[i], q.vy[i], q.rho[i], q.e[i], q.h[i], q.sxx[i], q.eps_p[i], q.burn[i]]
+        })
+        .count();
+    assert_eq!(differ, 0, "{what}: {differ} of {} particles differ", p.len());
+    assert!(p == q, "{what}: a field beyond those compared differs");
+    assert_eq!(a.csv, b.csv, "{what}: the diagnostics differ");
+}
+
+fn checkpoint(dir: &Path) -> RunState {
+    load_checkpoint(dir).unwrap_or_else(|e| panic!("{e:#}"))
+}
+
+/// `[output]` with one frame and a checkpoint at the end time `end` (s).
+fn output(end: f64) -> String {
+    format!("[output]\ntimes = [{end:e}]\nfields = [\"rho\", \"p\"]\ncheckpoint_every = {end:e}\n")
+}
+
+#[test]
+fn two_and_three_ranks_give_the_bits_of_one() {
+    let parent = tempfile::tempdir().expect("tempdir");
+    let sedov =
+        hefp::verification::sedov_text(false, 40, false).expect("sedov").replace("end_time = 1.0", "end_time = 0.2")
+            + &output(0.2);
+    let taylor =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/gallery/taylor_anvil.toml"))
+            .expect("gallery scenario");
+    let taylor = taylor[..taylor.find("[output]").expect("an [output] table")]
+        .replace("end_time = 100e-6", "end_time = 15e-6")
+        .replace("spacing = 0.0003175 ", "spacing = 0.000381 ")
+        + &output(15e-6);
+    let detonation = DETONATION.to_string() + &output(3e-6);
+    for (name, text) in [("sedov", sedov), ("taylor_anvil", taylor), ("detonation", detonation)] {
+        let dirs = runs(parent.path(), name, &text, &[2, 3]);
+        let one = checkpoint(&dirs[0]);
+        assert!(one.sim.step > 50, "{name}: only {} steps", one.sim.step);
+        for (dir, ranks) in dirs[1..].iter().zip([2, 3]) {
+            assert_same(&one, &checkpoint(dir), &format!("{name} on {ranks} ranks"));
+            // The pieces and the file that joins them.
+            let pvd = std::fs::read_to_string(dir.join("output.pvd")).expect("series");
+            let last = pvd.lines().rev().find_map(|l| l.split("file=\"").nth(1)).expect("an entry");
+            let joined = dir.join(last.trim_end_matches("\"/>"));
+            let text = std::fs::read_to_string(&joined).unwrap_or_else(|e| panic!("{}: {e}", joined.display()));
+            let pieces: Vec<&str> = text.lines().filter_map(|l| l.split("Source=\"").nth(1)).collect();
+            assert_eq!(pieces.len(), ranks, "{name}: pieces in {}", joined.display());
+            for piece in pieces {
+                let piece = dir.join("output").join(piece.trim_end_matches("\"/>"));
+                assert!(piece.exists(), "{name}: {} is missing", piece.display());
+            }
+        }
+    }
+}
+
+#[test]
+fn a_checkpoint_of_two_ranks_restarts_on_three_to_the_bits_of_one() {
+    let parent = tempfile::tempdir().expect("tempdir");
+    // One rank to 3 µs; two ranks stop at 1.5 µs; three go on from their checkpoint at
+    // 1 µs to 3 µs, checkpointing as the run on one rank did.
+    let text = |end: f64| {
+        DETONATION.replace("end_time = 3e-6", &format!("end_time = {end:e}"))
+            + &format!("[output]\ntimes = [{end:e}]\nfields = [\"p\"]\ncheckpoint_every = 1e-6\n")
+    };
+    let whole = runs(parent.path(), "detonation", &text(3e-6), &[]);
+    std::fs::create_dir(parent.path().join("split")).expect("dir");
+    let split = runs(&parent.path().join("split"), "detonation", &text(1.5e-6), &[2]);
+    let stopped = checkpoint(&split[1]);
+    assert!(stopped.sim.time >= 1e-6 && stopped.sim.time < 1.5e-6, "checkpoint at {}", stopped.sim.time);
+    // Extended as a user would: the run's own scenario file gets the later end time.
+    std::fs::write(split[1].join("scenario.toml"), text(3e-6)).expect("scenario");
+    hefp(3, &["run", "--restart", split[1].to_str().expect("utf-8")]);
+    // The newest checkpoint of each is the same one, after 2 µs.
+    let (a, b) = (checkpoint(&whole[0]), checkpoint(&split[1]));
+    assert!(a.sim.time >= 2e-6, "checkpoint at {}", a.sim.time);
+    assert_same(&a, &b, "restarted on 3 ranks");
+}
+
+/// A TNT charge 20 mm across and 20 mm long, lit on the axis at its foot, drives a
+/// copper disc 3 mm thick (RZ).
+const DETONATION: &str = r#"
+[run]
+name = "detonation"
+geometry = "axisymmetric"
+end_time = 3e-6
+
+[domain]
+min = [0.0, 0.0]
+max = [0.05, 0.06]
+xmin = "axis"
+ymin = "wall"
+
+[[material]]
+preset = "tnt"
+
+[[material]]
+preset = "copper"
+viscosity = { eta0 = 0.0 }
+
+[[body]]
+name = "charge"
+material = "tnt"
+shape = { type = "rectangle", min = [0.0, 0.0], max = [0.01, 0.02] }
+lattice = { type = "square", spacing = 0.0005 }
+state = { density = 1630.0 }
+
+[[body]]
+name = "disc"
+material = "copper"
+shape = { type = "rectangle", min = [0.0, 0.02], max = [0.01, 0.023] }
+lattice = { type = "square", spacing = 0.0005 }
+state = { density = 8930.0, pressure = 0.0 }
+
+[[detonator]]
+type = "point"
+at = [0.0, 0.0]
+time = 0.0
+"#;
