@@ -38,9 +38,14 @@
 //! checkpoint is one file, the same as one machine's, and restarts on any number of
 //! ranks (or on one machine).
 //!
+//! **New particles.** A split's halves get the ids one machine would give them: the
+//! ranks gather the places of the parents that split, and number the halves in the
+//! cloud's order of their parents (a step splits only where nothing merged, anywhere:
+//! [`Team::any_rank`]).
+//!
 //! **Not distributed yet** (refused with a message before the run starts): gravity
 //! (the self-gravity sums are global), MHD (its implicit solves and the drive's
-//! exterior), periodic sides, and particle insertion (`split_ratio`).
+//! exterior) and periodic sides.
 
 use crate::run::{Crew, Tally};
 use anyhow::{bail, Result};
@@ -85,6 +90,8 @@ pub struct Ranks {
     /// they were when it came (a merge after it leaves it stale).
     halo_fresh: bool,
     halo_count: usize,
+    /// The first id handed out since the ranks' ranges were last drawn.
+    born_from: u64,
 }
 
 /// Why a scenario cannot run on several ranks yet, if it cannot.
@@ -95,8 +102,6 @@ fn unsupported(sim: &Simulation) -> Option<&'static str> {
         Some("MHD is not distributed yet: run it on one machine (without mpirun)")
     } else if sim.domain.sides.contains(&SideKind::Periodic) {
         Some("periodic sides are not distributed yet: run it on one machine (without mpirun)")
-    } else if sim.numerics.cloud.split_ratio > 0.0 {
-        Some("particle insertion (numerics.cloud.split_ratio) is not distributed yet: run it on one machine (without mpirun)")
     } else {
         None
     }
@@ -134,6 +139,7 @@ impl Ranks {
             words_sent: 0,
             halo_fresh: false,
             halo_count: 0,
+            born_from: 0,
         }
     }
 
@@ -248,6 +254,7 @@ impl Ranks {
             p.push_packed(words, false);
         }
         sort(p);
+        self.born_from = p.next_id;
         let counts = self.all_gather(&[p.len() as u64]).0;
         self.balance =
             (counts.iter().copied().max().unwrap_or(0), counts.iter().sum::<u64>() as f64 / self.size as f64);
@@ -295,6 +302,36 @@ impl Ranks {
         sort(p);
         self.halo_fresh = true;
         self.halo_count = p.len();
+    }
+
+    /// Gives the halves this rank's splits appended in the last step (ids from
+    /// `first_id` on, in the order they were appended) the ids one machine gives them:
+    /// in the cloud's order of their parents, after every id handed out before. The
+    /// halves of halo particles keep theirs until the halo is received again.
+    fn number_the_born(&mut self, sim: &mut Simulation, first_id: u64) {
+        let p = &mut sim.particles;
+        let appended: Vec<usize> = (0..p.len()).filter(|&i| p.id[i] >= first_id).collect();
+        let mut own: Vec<(u64, u64, usize)> = Vec::new();
+        for &i in &appended {
+            let k = (p.id[i] - first_id) as usize;
+            if !p.halo[i] {
+                let (order, id) = sim.born[k];
+                own.push((order, id, i));
+            }
+        }
+        let words: Vec<u64> = own.iter().flat_map(|&(order, id, _)| [order, id]).collect();
+        let (all, _) = self.all_gather(&words);
+        let mut parents: Vec<(u64, u64)> = all.chunks_exact(2).map(|w| (w[0], w[1])).collect();
+        p.next_id = first_id + parents.len() as u64;
+        if parents.is_empty() {
+            return;
+        }
+        parents.sort_unstable();
+        for (order, id, i) in own {
+            let place = parents.partition_point(|&q| q < (order, id));
+            p.id[i] = first_id + place as u64;
+        }
+        sort(p);
     }
 
     /// The whole cloud's particles, on the leader, in the cloud's order.
@@ -380,6 +417,12 @@ impl Team for Ranks {
         self.exchange_halo(particles, search_factor);
     }
 
+    fn any_rank(&mut self, flag: bool) -> bool {
+        let mut out = false;
+        self.world.all_reduce_into(&flag, &mut out, SystemOperation::logical_or());
+        out
+    }
+
     fn agree_step(&mut self, local: Choice, p: &Particles) -> Choice {
         let (order, id) = local.particle.map_or((u64::MAX, u64::MAX), |i| (p.order[i], p.id[i]));
         let code = LIMITS.iter().position(|&l| l == local.limit).unwrap_or(0) as u64;
@@ -422,6 +465,7 @@ impl Crew for Ranks {
         let (lo, hi) = (n * self.rank / self.size, n * (self.rank + 1) / self.size);
         let leave: Vec<bool> = (0..n).map(|i| i < lo || i >= hi).collect();
         sim.particles.retain(&leave);
+        self.born_from = sim.particles.next_id;
         Ok(())
     }
 
@@ -440,9 +484,13 @@ impl Crew for Ranks {
             self.exchange_halo(&mut sim.particles, sim.numerics.search_factor);
         }
         let held = sim.particles.halo.iter().filter(|&&h| h).count() as u64;
+        let first_id = sim.particles.next_id;
         // The step ends with a fresh halo (Team::renew_halo), kept for the next one.
         let result = sim.step_with(stop, self);
         let failed = self.first_error(result.as_ref().err().map(|e| e.to_string()));
+        if failed.is_none() {
+            self.number_the_born(sim, first_id);
+        }
         self.steps += 1;
         self.own_steps += sim.particles.len() as u64 - held;
         self.halo_steps += held;
@@ -472,14 +520,28 @@ impl Crew for Ranks {
         if self.rank > 0 {
             self.world.process_at_rank(self.rank as i32 - 1).receive_into(&mut words[..]);
         }
-        let t = unpack(&words).adding(&sim.particles);
+        // Rank after rank, the particles of the ranks' ranges of the cloud's order (the
+        // ranges follow one another); then those born since the ranges were drawn,
+        // from every rank, by id.
+        let p = &sim.particles;
+        let born = self.born_from;
+        let t = unpack(&words).adding(p, |i| !p.halo[i] && p.id[i] < born);
         words = [t.mass, t.momentum_x, t.momentum_y, t.kinetic, t.internal, t.radiation, t.magnetic];
         if self.rank + 1 < self.size {
             self.world.process_at_rank(self.rank as i32 + 1).send(&words[..]);
         }
         // Gravity, a drive and radiation are not distributed: their energies are zero.
         self.world.process_at_rank(self.size as i32 - 1).broadcast_into(&mut words[..]);
-        let totals = unpack(&words);
+        let mut unplaced = Vec::new();
+        for i in (0..p.len()).filter(|&i| !p.halo[i] && p.id[i] >= born) {
+            p.pack(i, &mut unplaced);
+        }
+        let mut since = Particles::default();
+        for w in self.all_gather(&unplaced).0.chunks_exact(Particles::PACKED_WORDS) {
+            since.push_packed(w, false);
+        }
+        sort(&mut since);
+        let totals = unpack(&words).adding(&since, |_| true);
         let c = &sim.cloud_counts;
         let own = sim.particles.halo.iter().filter(|&&h| !h).count() as u64;
         let [particles, inserted, removed, degenerate_stencils] =

@@ -1,7 +1,8 @@
 //! Distributed runs (the `mpi` feature, `mpirun` from Open MPI): a run on 2 and on 3
 //! ranks ends with the bits of the same run on 1, for a gas (Sedov's blast), a solid
-//! with strength (a Taylor anvil, RZ) and a detonation (programmed burn and JWL
-//! products driving a copper disc, RZ); a checkpoint written by 2 ranks restarts on 3
+//! with strength (a Taylor anvil, RZ), a detonation (programmed burn and JWL products
+//! driving a copper disc, RZ) and a gas cloud expanding into vacuum whose particles
+//! split; a checkpoint written by 2 ranks restarts on 3
 //! to the bits of the uninterrupted run on 1; each rank writes its piece of every
 //! output and the leader the `.pvtp` that joins them.
 #![cfg(feature = "mpi")]
@@ -87,10 +88,26 @@ fn two_and_three_ranks_give_the_bits_of_one() {
         .replace("spacing = 0.0003175 ", "spacing = 0.000381 ")
         + &output(15e-6);
     let detonation = DETONATION.to_string() + &output(3e-6);
-    for (name, text) in [("sedov", sedov), ("taylor_anvil", taylor), ("detonation", detonation)] {
+    // Particles split as the gas thins out: the halves get the same ids on any number
+    // of ranks.
+    let cloud = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/examples/gas_cloud_into_vacuum.toml"
+    ))
+    .expect("example scenario");
+    let cloud = cloud[..cloud.find("[output]").unwrap_or(cloud.len())]
+        .replace("end_time = 0.5 ", "end_time = 0.3 ")
+        .replace("spacing = 0.025 ", "spacing = 0.05 ")
+        + &output(0.3);
+    for (name, text) in
+        [("sedov", sedov), ("taylor_anvil", taylor), ("detonation", detonation), ("gas_cloud_into_vacuum", cloud)]
+    {
         let dirs = runs(parent.path(), name, &text, &[2, 3]);
         let one = checkpoint(&dirs[0]);
         assert!(one.sim.step > 50, "{name}: only {} steps", one.sim.step);
+        if name == "gas_cloud_into_vacuum" {
+            assert!(one.sim.cloud_counts.inserted > 50, "{name}: {} inserted", one.sim.cloud_counts.inserted);
+        }
         for (dir, ranks) in dirs[1..].iter().zip([2, 3]) {
             assert_same(&one, &checkpoint(dir), &format!("{name} on {ranks} ranks"));
             // The pieces and the file that joins them.

@@ -145,6 +145,12 @@ fn stretch_direction(p: &Particles, list: &NeighbourList, i: usize) -> (f64, f64
 /// just taken (indices ≥ `p.len()` are boundary points and are skipped);
 /// `fraction_behind(i, h_i, ex, ey)` is the part of particle i's cell behind the line
 /// through it normal to `e` ([`crate::cells::fraction_behind`]).
+///
+/// Particles split only where none merged, in the whole cloud: `merged_anywhere` says
+/// whether any did, given whether one here did (a distributed run's ranks agree on
+/// it). Each half a split adds is appended, and its parent's place in the cloud's
+/// order `(order, id)` pushed to `born`.
+#[allow(clippy::too_many_arguments)]
 pub fn maintain(
     p: &mut Particles,
     list: &NeighbourList,
@@ -152,7 +158,10 @@ pub fn maintain(
     counts: &mut CloudCounts,
     gas: &[bool],
     fraction_behind: impl Fn(usize, f64, f64, f64) -> f64,
+    merged_anywhere: &mut dyn FnMut(bool) -> bool,
+    born: &mut Vec<(u64, u64)>,
 ) {
+    born.clear();
     let n = p.len();
     let f = rules.merge_fraction;
     let detached = |i: usize| rules.remove_detached && 8 - list.empty_sectors[i].count_ones() <= 2;
@@ -213,12 +222,13 @@ pub fn maintain(
     if changed {
         p.retain(&remove);
     }
-    if rules.split_ratio > 0.0 && !changed {
+    if rules.split_ratio > 0.0 && !merged_anywhere(changed) {
         for i in 0..p.len() {
             if p.h[i] > rules.split_ratio * p.h0[i] {
                 let (ex, ey) = stretch_direction(p, list, i);
                 let d = SPLIT_SEPARATION * p.h[i];
                 let [a, b] = split(p.get(i), ex, ey, fraction_behind(i, p.h[i], ex, ey), d);
+                born.push((p.order[i], p.id[i]));
                 // The halves start afresh: each splits again only once it has spread by
                 // another factor split_ratio.
                 let h0 = a.h;

@@ -39,16 +39,15 @@ pub struct Totals {
 
 impl Totals {
     pub fn of(p: &Particles) -> Totals {
-        Totals::default().adding(p)
+        Totals::default().adding(p, |i| p.halo.get(i) != Some(&true))
     }
 
-    /// These totals with the particles' own (not their halo, [`Particles::halo`])
-    /// added in index order: the sum a distributed run takes rank after rank, each
-    /// rank's share next in the cloud's order, to the bits of [`Totals::of`] on one
-    /// machine.
-    pub fn adding(mut self, p: &Particles) -> Totals {
+    /// These totals with the particles that are `counted` added in index order: the
+    /// sum a distributed run takes rank after rank, each rank's share next in the
+    /// cloud's order, to the bits of [`Totals::of`] for the whole cloud.
+    pub fn adding(mut self, p: &Particles, counted: impl Fn(usize) -> bool) -> Totals {
         let t = &mut self;
-        for i in (0..p.len()).filter(|&i| p.halo.get(i) != Some(&true)) {
+        for i in (0..p.len()).filter(|&i| counted(i)) {
             let m = p.mass[i];
             t.mass += m;
             t.momentum_x += m * p.vx[i];

@@ -408,6 +408,10 @@ pub struct Simulation {
     /// cells agree to round-off either way; with the lattice, they agree to the bit
     /// among any number of ranks (one included: `mpirun -n 1`).
     pub shared_grid: bool,
+    /// The parents' places in the cloud's order `(order, id)` of the halves the last
+    /// step's splits appended, in the order they were appended (a distributed run
+    /// numbers its ranks' new particles from them).
+    pub born: Vec<(u64, u64)>,
     pub times: PhaseTimes,
     work: Workspace,
 }
@@ -444,6 +448,7 @@ impl Simulation {
             radiation_iterations: 0,
             cut_grid_size: 0.0,
             shared_grid: false,
+            born: Vec::new(),
             times: PhaseTimes::default(),
             work: Workspace::default(),
         };
@@ -516,6 +521,7 @@ impl Simulation {
             radiation_iterations: 0,
             cut_grid_size: c.cut_grid_size,
             shared_grid: false,
+            born: Vec::new(),
             times: PhaseTimes::default(),
             work: Workspace::default(),
         };
@@ -945,7 +951,18 @@ impl Simulation {
         let (w, rz) = (&self.work, self.geometry.is_axisymmetric());
         let pts = CutPoints { x: &w.cut_x, y: &w.cut_y, solid: w.points.len() };
         let behind = |i, h, ex, ey| cells::fraction_behind(i, &w.list, pts, h, rz, (ex, ey));
-        cloud::maintain(&mut self.particles, &w.list, &self.numerics.cloud, &mut self.cloud_counts, &w.gas, behind);
+        let mut born = std::mem::take(&mut self.born);
+        cloud::maintain(
+            &mut self.particles,
+            &w.list,
+            &self.numerics.cloud,
+            &mut self.cloud_counts,
+            &w.gas,
+            behind,
+            &mut |merged| team.any_rank(merged),
+            &mut born,
+        );
+        self.born = born;
         let changed = self.particles.len() != before;
         if changed {
             // A particle split beside a wall or the axis may have put a half across it.

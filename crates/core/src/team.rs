@@ -30,6 +30,11 @@ pub trait Team {
     /// search radii `search_factor` spacings) afresh from the particles' own ranks, so
     /// that the cells the step ends with serve the next step too.
     fn renew_halo(&mut self, _particles: &mut Particles, _search_factor: f64) {}
+
+    /// Whether `flag` holds on any rank.
+    fn any_rank(&mut self, flag: bool) -> bool {
+        flag
+    }
 }
 
 /// A run on one machine: its own choice is everyone's.
