@@ -74,10 +74,14 @@ pub struct Ranks {
     world: SimpleCommunicator,
     rank: usize,
     size: usize,
-    /// Measured wall time per particle-step of this rank since the last cut (s).
+    /// Measured wall time per particle-step of this rank since the last cut (s), its
+    /// work alone: the time it spent exchanging and waiting for the others (in the
+    /// exchanges and agreements, [`Ranks::waited`]) left out, or every rank would weigh
+    /// the same, its waits making up for its lighter share.
     cost: f64,
     cost_steps: u64,
     cost_seconds: f64,
+    waited: f64,
     /// Largest and mean particle count of the ranks at the last cut.
     balance: (u64, f64),
     /// Since the start: steps, own particle-steps, halo particle-steps and words this
@@ -132,6 +136,7 @@ impl Ranks {
             cost: 1.0,
             cost_steps: 0,
             cost_seconds: 0.0,
+            waited: 0.0,
             balance: (0, 0.0),
             steps: 0,
             own_steps: 0,
@@ -334,6 +339,31 @@ impl Ranks {
         sort(p);
     }
 
+    /// The least of every rank's `local` step (see [`Team::agree_step`]).
+    fn shortest(&self, local: Choice, p: &Particles) -> Choice {
+        let (order, id) = local.particle.map_or((u64::MAX, u64::MAX), |i| (p.order[i], p.id[i]));
+        let code = LIMITS.iter().position(|&l| l == local.limit).unwrap_or(0) as u64;
+        let mine = [local.dt.to_bits(), (local.limit == Limit::Side) as u64, order, id, code];
+        let mut all = vec![0u64; 5 * self.size];
+        self.world.all_gather_into(&mine[..], &mut all[..]);
+        let key = |r: usize| {
+            let q = &all[5 * r..5 * r + 5];
+            (f64::from_bits(q[0]), q[1], q[2], q[3])
+        };
+        let best = (0..self.size)
+            .min_by(|&a, &b| {
+                let (ka, kb) = (key(a), key(b));
+                ka.0.total_cmp(&kb.0).then(ka.1.cmp(&kb.1)).then(ka.2.cmp(&kb.2)).then(ka.3.cmp(&kb.3))
+            })
+            .unwrap_or(self.rank);
+        let q = &all[5 * best..5 * best + 5];
+        Choice {
+            dt: f64::from_bits(q[0]),
+            limit: LIMITS[q[4] as usize],
+            particle: if best == self.rank { local.particle } else { None },
+        }
+    }
+
     /// The whole cloud's particles, on the leader, in the cloud's order.
     fn gather(&self, p: &Particles) -> Option<Particles> {
         let mut words = Vec::with_capacity((p.len() * Particles::PACKED_WORDS).max(1));
@@ -414,7 +444,9 @@ impl Team for Ranks {
     }
 
     fn renew_halo(&mut self, particles: &mut Particles, search_factor: f64) {
+        let start = Instant::now();
         self.exchange_halo(particles, search_factor);
+        self.waited += start.elapsed().as_secs_f64();
     }
 
     fn any_rank(&mut self, flag: bool) -> bool {
@@ -424,27 +456,10 @@ impl Team for Ranks {
     }
 
     fn agree_step(&mut self, local: Choice, p: &Particles) -> Choice {
-        let (order, id) = local.particle.map_or((u64::MAX, u64::MAX), |i| (p.order[i], p.id[i]));
-        let code = LIMITS.iter().position(|&l| l == local.limit).unwrap_or(0) as u64;
-        let mine = [local.dt.to_bits(), (local.limit == Limit::Side) as u64, order, id, code];
-        let mut all = vec![0u64; 5 * self.size];
-        self.world.all_gather_into(&mine[..], &mut all[..]);
-        let key = |r: usize| {
-            let q = &all[5 * r..5 * r + 5];
-            (f64::from_bits(q[0]), q[1], q[2], q[3])
-        };
-        let best = (0..self.size)
-            .min_by(|&a, &b| {
-                let (ka, kb) = (key(a), key(b));
-                ka.0.total_cmp(&kb.0).then(ka.1.cmp(&kb.1)).then(ka.2.cmp(&kb.2)).then(ka.3.cmp(&kb.3))
-            })
-            .unwrap_or(self.rank);
-        let q = &all[5 * best..5 * best + 5];
-        Choice {
-            dt: f64::from_bits(q[0]),
-            limit: LIMITS[q[4] as usize],
-            particle: if best == self.rank { local.particle } else { None },
-        }
+        let start = Instant::now();
+        let choice = self.shortest(local, p);
+        self.waited += start.elapsed().as_secs_f64();
+        choice
     }
 }
 
@@ -474,7 +489,6 @@ impl Crew for Ranks {
     }
 
     fn step(&mut self, sim: &mut Simulation, stop: f64) -> Result<StepReport> {
-        let start = Instant::now();
         if sim.prepare(self) {
             self.rebalance(sim);
         }
@@ -483,6 +497,7 @@ impl Crew for Ranks {
         if self.any(!fresh) {
             self.exchange_halo(&mut sim.particles, sim.numerics.search_factor);
         }
+        let (waited, working) = (self.waited, Instant::now());
         let held = sim.particles.halo.iter().filter(|&&h| h).count() as u64;
         let first_id = sim.particles.next_id;
         // The step ends with a fresh halo (Team::renew_halo), kept for the next one.
@@ -495,7 +510,7 @@ impl Crew for Ranks {
         self.own_steps += sim.particles.len() as u64 - held;
         self.halo_steps += held;
         self.cost_steps += sim.particles.halo.iter().filter(|&&h| !h).count() as u64;
-        self.cost_seconds += start.elapsed().as_secs_f64();
+        self.cost_seconds += working.elapsed().as_secs_f64() - (self.waited - waited);
         match (result, failed) {
             (Ok(r), None) => Ok(r),
             (Err(e), _) => Err(e.into()),
