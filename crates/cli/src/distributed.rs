@@ -3,7 +3,8 @@
 //! **Decomposition.** Every `reorder_every` steps the particles are put in Morton order
 //! over the whole cloud's bounding box ([`hefp_core::order`]), and the curve is cut
 //! into one range per rank, of equal measured cost: each rank weighs its particles by
-//! the wall time per particle-step it measured since the last cut, the weights are
+//! the time per particle-step it spent computing since the last cut (its exchanges and
+//! waits for the other ranks left out), the weights are
 //! summed over ranks in 2¹⁶ ranges of the curve, and the cuts fall where the running
 //! sum passes each rank's share. A rank owns the particles of its range until the next
 //! cut (they move; the cut follows them), so where particles crowd (a jet, ejecta) the
@@ -13,8 +14,8 @@
 //! of side `R` (the longest search radius of any particle) of its own, and steps them
 //! with its own: the two-stage step reaches a particle's neighbours' neighbours' cells
 //! twice over, and the halo is deep enough that its own particles come out as they
-//! would for the whole cloud (two squares suffice for the tests' problems, three for
-//! all of them: four are taken). The halo is received afresh once a step, after the
+//! would for the whole cloud (measured: two squares suffice for Sedov's blast and the
+//! detonation of the tests, three for the Taylor anvil too; four are taken). The halo is received afresh once a step, after the
 //! corrector and before the cells the step ends with, which then serve the next step
 //! as well: one exchange and two cell builds a step, as on one machine.
 //!
@@ -35,8 +36,8 @@
 //! **Output.** Each rank writes its share of a frame as `output/NNNNNN_RRRR.vtp`, and
 //! the leader (rank 0) the `output/NNNNNN.pvtp` that joins them and the `.pvd` series.
 //! The leader gathers the whole cloud for the pictures, fragments and checkpoints: a
-//! checkpoint is one file, the same as one machine's, and restarts on any number of
-//! ranks (or on one machine).
+//! checkpoint is one file, of the same format as one machine's, and restarts on any
+//! number of ranks (or on one machine, to round-off).
 //!
 //! **New particles.** A split's halves get the ids one machine would give them: the
 //! ranks gather the places of the parents that split, and number the halves in the
