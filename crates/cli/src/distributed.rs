@@ -44,14 +44,15 @@
 //! cloud's order of their parents (a step splits only where nothing merged, anywhere:
 //! [`Team::any_rank`]).
 //!
-//! **Not distributed yet** (refused with a message before the run starts): gravity
-//! (the self-gravity sums are global), MHD (its implicit solves and the drive's
-//! exterior) and periodic sides.
+//! **Not distributed yet** (refused with a message before the run starts):
+//! self-gravity (its sums are global; uniform gravity is distributed), MHD (its
+//! implicit solves and the drive's exterior) and periodic sides.
 
 use crate::run::{Crew, Tally};
 use anyhow::{bail, Result};
 use hefp_core::boundary::SideKind;
 use hefp_core::diagnostics::Totals;
+use hefp_core::gravity::Gravity;
 use hefp_core::team::Team;
 use hefp_core::timestep::{Choice, Limit};
 use hefp_core::{Particles, Simulation, StepReport};
@@ -101,8 +102,8 @@ pub struct Ranks {
 
 /// Why a scenario cannot run on several ranks yet, if it cannot.
 fn unsupported(sim: &Simulation) -> Option<&'static str> {
-    if sim.gravity.is_some() {
-        Some("gravity is not distributed yet: run it on one machine (without mpirun)")
+    if matches!(sim.gravity, Some(Gravity::SelfGravity { .. })) {
+        Some("self-gravity is not distributed yet: run it on one machine (without mpirun)")
     } else if sim.mhd.is_some() {
         Some("MHD is not distributed yet: run it on one machine (without mpirun)")
     } else if sim.domain.sides.contains(&SideKind::Periodic) {
@@ -522,7 +523,8 @@ impl Crew for Ranks {
     fn tally(&mut self, sim: &Simulation) -> Tally {
         // The totals rank after rank: each continues the sum where the one before it
         // stopped, as one machine sums the cloud in its order.
-        let unpack = |w: &[f64; 7]| Totals {
+        // With uniform gravity, its energy g Σ m y: the sum goes with the others.
+        let unpack = |w: &[f64; 8]| Totals {
             mass: w[0],
             momentum_x: w[1],
             momentum_y: w[2],
@@ -532,7 +534,10 @@ impl Crew for Ranks {
             magnetic: w[6],
             ..Totals::default()
         };
-        let mut words = [0.0f64; 7];
+        let moment = |sum: f64, q: &Particles, counted: &dyn Fn(usize) -> bool| {
+            (0..q.len()).filter(|&i| counted(i)).fold(sum, |s, i| s + q.mass[i] * q.y[i])
+        };
+        let mut words = [0.0f64; 8];
         if self.rank > 0 {
             self.world.process_at_rank(self.rank as i32 - 1).receive_into(&mut words[..]);
         }
@@ -541,12 +546,14 @@ impl Crew for Ranks {
         // from every rank, by id.
         let p = &sim.particles;
         let born = self.born_from;
-        let t = unpack(&words).adding(p, |i| !p.halo[i] && p.id[i] < born);
-        words = [t.mass, t.momentum_x, t.momentum_y, t.kinetic, t.internal, t.radiation, t.magnetic];
+        let ranged = |i: usize| !p.halo[i] && p.id[i] < born;
+        let t = unpack(&words).adding(p, ranged);
+        let my = moment(words[7], p, &ranged);
+        words = [t.mass, t.momentum_x, t.momentum_y, t.kinetic, t.internal, t.radiation, t.magnetic, my];
         if self.rank + 1 < self.size {
             self.world.process_at_rank(self.rank as i32 + 1).send(&words[..]);
         }
-        // Gravity, a drive and radiation are not distributed: their energies are zero.
+        // A drive and radiation (MHD) are not distributed: their energies are zero.
         self.world.process_at_rank(self.size as i32 - 1).broadcast_into(&mut words[..]);
         let mut unplaced = Vec::new();
         for i in (0..p.len()).filter(|&i| !p.halo[i] && p.id[i] >= born) {
@@ -557,7 +564,10 @@ impl Crew for Ranks {
             since.push_packed(w, false);
         }
         sort(&mut since);
-        let totals = unpack(&words).adding(&since, |_| true);
+        let mut totals = unpack(&words).adding(&since, |_| true);
+        if let Some(Gravity::Uniform { g }) = sim.gravity {
+            totals.gravitational = g * moment(words[7], &since, &|_| true);
+        }
         let c = &sim.cloud_counts;
         let own = sim.particles.halo.iter().filter(|&&h| !h).count() as u64;
         let [particles, inserted, removed, degenerate_stencils] =

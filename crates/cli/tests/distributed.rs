@@ -1,7 +1,7 @@
 //! Distributed runs (the `mpi` feature, `mpirun` from Open MPI): a run on 2 and on 3
 //! ranks ends with the bits of the same run on 1, for a gas (Sedov's blast), a solid
-//! with strength (a Taylor anvil, RZ), a detonation (programmed burn and JWL products
-//! driving a copper disc, RZ) and a gas cloud expanding into vacuum whose particles
+//! with strength (a Taylor anvil, RZ), a detonation under uniform gravity (programmed
+//! burn and JWL products driving a copper disc, RZ) and a gas cloud expanding into vacuum whose particles
 //! split; a checkpoint written by 2 ranks restarts on 3
 //! to the bits of the uninterrupted run on 1; each rank writes its piece of every
 //! output and the leader the `.pvtp` that joins them.
@@ -87,7 +87,8 @@ fn two_and_three_ranks_give_the_bits_of_one() {
         .replace("end_time = 100e-6", "end_time = 15e-6")
         .replace("spacing = 0.0003175 ", "spacing = 0.000381 ")
         + &output(15e-6);
-    let detonation = DETONATION.to_string() + &output(3e-6);
+    // Under uniform gravity (its energy counted in the totals), as a crater is.
+    let detonation = DETONATION.to_string() + "[gravity]\ntype = \"uniform\"\ng = 9.81\n" + &output(3e-6);
     // Particles split as the gas thins out: the halves get the same ids on any number
     // of ranks.
     let cloud = std::fs::read_to_string(concat!(
