@@ -399,7 +399,6 @@ pub struct Simulation {
     pub hall_substeps: usize,
     /// The radiation solve's iterations in the last step.
     pub radiation_iterations: usize,
-    /// Wall time per phase (not part of the state: a restart starts it from zero).
     /// The side of the squares of the grid the cells are cut from (m), renewed every
     /// [`GRID_EVERY`] steps ([`cells::grid_size`]), when the grid is `shared_grid`.
     pub cut_grid_size: f64,
@@ -412,6 +411,7 @@ pub struct Simulation {
     /// step's splits appended, in the order they were appended (a distributed run
     /// numbers its ranks' new particles from them).
     pub born: Vec<(u64, u64)>,
+    /// Wall time per phase (not part of the state: a restart starts it from zero).
     pub times: PhaseTimes,
     work: Workspace,
 }
@@ -452,7 +452,6 @@ impl Simulation {
             times: PhaseTimes::default(),
             work: Workspace::default(),
         };
-        sim.regrid(&mut crate::team::Alone);
         if !sim.particles.is_empty() {
             let wanted = sim.particles.rho.clone();
             sim.build_neighbours();
@@ -767,38 +766,29 @@ impl Simulation {
     }
 
     /// What a step starts with now and then, over the whole cloud (of every rank of
-    /// `team`): every [`GRID_EVERY`] steps the cells' grid is sized anew, and every
-    /// `reorder_every` steps (not the first) the particles are put in Morton order.
-    /// Returns whether they were.
+    /// `team`): every `reorder_every` steps (not the first) the particles are put in
+    /// Morton order, and with a [`Simulation::shared_grid`] the cells' grid is sized
+    /// from the whole cloud's spacings every [`GRID_EVERY`] steps. Returns whether the
+    /// particles were reordered.
     pub fn prepare(&mut self, team: &mut dyn crate::team::Team) -> bool {
         let p = &self.particles;
         let every = self.numerics.reorder_every;
         let reorder = every > 0 && self.step > 0 && self.step % every == 0;
-        if !(reorder || self.step % GRID_EVERY == 0 || self.cut_grid_size <= 0.0) {
+        let regrid = self.shared_grid && (self.step % GRID_EVERY == 0 || self.cut_grid_size <= 0.0);
+        if !(reorder || regrid) {
             return false;
         }
         let bounds = team.bounds(crate::order::bounds(&p.x, &p.y, |i| !p.halo[i]));
         if reorder {
             self.reorder(bounds);
         }
-        if self.step % GRID_EVERY == 0 || self.cut_grid_size <= 0.0 {
-            self.regrid_within(team, bounds);
+        if regrid {
+            let p = &self.particles;
+            let mut counts = cells::binades(&p.h, |i| !p.halo[i]);
+            team.sum(&mut counts);
+            self.cut_grid_size = cells::grid_size(&counts, bounds);
         }
         reorder
-    }
-
-    /// Sizes the cells' grid from the whole cloud's spacings (every rank's own).
-    fn regrid(&mut self, team: &mut dyn crate::team::Team) {
-        let p = &self.particles;
-        let bounds = team.bounds(crate::order::bounds(&p.x, &p.y, |i| !p.halo[i]));
-        self.regrid_within(team, bounds);
-    }
-
-    fn regrid_within(&mut self, team: &mut dyn crate::team::Team, bounds: [f64; 4]) {
-        let p = &self.particles;
-        let mut counts = cells::binades(&p.h, |i| !p.halo[i]);
-        team.sum(&mut counts);
-        self.cut_grid_size = cells::grid_size(&counts, bounds);
     }
 
     /// Puts the particles in Morton order over the box `[x0, y0, x1, y1]` (m; the
