@@ -109,6 +109,12 @@ fn two_and_three_ranks_give_the_bits_of_one() {
         if name == "gas_cloud_into_vacuum" {
             assert!(one.sim.cloud_counts.inserted > 50, "{name}: {} inserted", one.sim.cloud_counts.inserted);
         }
+        if name == "detonation" {
+            // The gravitational energy (column 16) is in the diagnostics compared.
+            let last = one.csv.lines().last().expect("a row");
+            let g: f64 = last.split(',').nth(15).and_then(|v| v.parse().ok()).expect("gravitational_J");
+            assert!(g != 0.0, "{name}: no gravitational energy in {last}");
+        }
         for (dir, ranks) in dirs[1..].iter().zip([2, 3]) {
             assert_same(&one, &checkpoint(dir), &format!("{name} on {ranks} ranks"));
             // The pieces and the file that joins them.

@@ -558,7 +558,6 @@ impl Cells {
 #[cfg(test)]
 mod tests {
     use super::*;
-
     use crate::neighbours::{select_brute_force, SelectionRule};
     use rand::{Rng, SeedableRng};
 
@@ -576,6 +575,62 @@ mod tests {
             .unzip();
         let h = vec![1.0; x.len()];
         (x, y, h)
+    }
+
+    /// The grid's side from the spacings' binades: 0.75 × 1.5 × the bottom of the
+    /// median's binade (0.3 m lies in [0.25, 0.5)), half as large again while the box
+    /// would need more than four squares per particle.
+    #[test]
+    fn the_grid_is_sized_from_the_median_binade_and_the_box() {
+        let h: Vec<f64> = (0..100).map(|k| if k < 60 { 0.3 } else { 5.0 }).collect();
+        let counts = binades(&h, |_| true);
+        assert_eq!(counts.iter().sum::<u64>(), 100);
+        // A small box: the median's binade alone.
+        assert_eq!(grid_size(&counts, [0.0, 0.0, 1.0, 1.0]), 0.75 * 1.5 * 0.25);
+        // 10 m across: 36 × 36 squares of 0.28 m, then 24 × 24, then 16 × 16 ≤ 400.
+        assert_eq!(grid_size(&counts, [0.0, 0.0, 10.0, 10.0]), 0.75 * 1.5 * 0.25 * 1.5 * 1.5);
+        // Those left out are not counted: the rest's median is 5 m, in [4, 8).
+        assert_eq!(grid_size(&binades(&h, |i| i >= 50), [0.0, 0.0, 1.0, 1.0]), 0.75 * 1.5 * 4.0);
+    }
+
+    /// On the shared lattice, a cell is cut the same, bit for bit, among all the points
+    /// and among a subset that holds its neighbours (a distributed run's rank).
+    #[test]
+    fn on_the_lattice_a_cell_is_the_same_among_a_subset_of_the_points() {
+        let (x, y, h) = cloud(16, 0.5);
+        let size = grid_size(&binades(&h, |_| true), crate::order::bounds(&x, &y, |_| true));
+        let cut = |keep: &[usize]| {
+            let (xs, ys, hs): (Vec<f64>, Vec<f64>, Vec<f64>) = {
+                let (a, b): (Vec<f64>, Vec<f64>) = keep.iter().map(|&i| (x[i], y[i])).unzip();
+                (a, b, keep.iter().map(|&i| h[i]).collect())
+            };
+            let mut list = select_brute_force(&xs, &ys, &hs, &RULE);
+            let mut c = Cells::default();
+            c.build(
+                &mut CellGrid::default(),
+                &mut list,
+                CutPoints { x: &xs, y: &ys, solid: xs.len() },
+                &hs,
+                Some(size),
+                false,
+            );
+            c
+        };
+        let all: Vec<usize> = (0..x.len()).collect();
+        let near = |i: usize, r: f64| (x[i] - 8.0).hypot(y[i] - 8.0) < r;
+        let subset: Vec<usize> = all.iter().copied().filter(|&i| near(i, 6.0)).collect();
+        let (whole, part) = (cut(&all), cut(&subset));
+        let mut compared = 0;
+        for (k, &i) in subset.iter().enumerate().filter(|&(_, &i)| near(i, 2.5)) {
+            assert_eq!(whole.area[i].to_bits(), part.area[k].to_bits(), "area of {i}");
+            let faces = |c: &Cells, j: usize, index: &dyn Fn(u32) -> u32| {
+                c.faces_of(j).iter().map(|f| (index(f.neighbour), f.len.to_bits(), f.nx.to_bits())).collect::<Vec<_>>()
+            };
+            let global = |n: u32| if n == VACUUM { n } else { subset[n as usize] as u32 };
+            assert_eq!(faces(&whole, i, &|n| n), faces(&part, k, &global), "faces of {i}");
+            compared += 1;
+        }
+        assert!(compared > 10, "only {compared} cells compared");
     }
 
     #[test]

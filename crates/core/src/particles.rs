@@ -444,6 +444,28 @@ mod tests {
         assert_eq!(p.light, vec![2.0, 0.0, 3.0, 1.0]);
     }
 
+    /// A packed particle comes back with every field, bit for bit.
+    #[test]
+    fn a_packed_particle_comes_back_whole() {
+        let mut p = Particles::default();
+        for k in 0..3 {
+            p.push(ParticleInit { e: 0.1 * k as f64, light: -1.5, body: 7 + k, material: 2, ..init(k as f64 / 3.0) });
+        }
+        p.order[1] = 12345;
+        p.sqq[1] = f64::MIN_POSITIVE;
+        p.e_radiation[1] = -0.0;
+        let mut words = Vec::new();
+        p.pack(1, &mut words);
+        assert_eq!(words.len(), Particles::PACKED_WORDS);
+        let mut q = Particles::default();
+        q.push_packed(&words, true);
+        let mut back = Vec::new();
+        q.pack(0, &mut back);
+        assert_eq!(words, back);
+        assert_eq!((q.id[0], q.material[0], q.body[0], q.order[0], q.halo[0]), (1, 2, 8, 12345, true));
+        assert_eq!((q.x[0], q.e[0], q.e_radiation[0].to_bits()), (p.x[1], p.e[1], (-0.0f64).to_bits()));
+    }
+
     #[test]
     fn retain_keeps_order_and_all_fields_aligned() {
         let mut p = Particles::default();
