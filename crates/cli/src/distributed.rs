@@ -129,7 +129,7 @@ impl Ranks {
         Ranks::new(universe.world())
     }
 
-    pub fn new(world: SimpleCommunicator) -> Ranks {
+    fn new(world: SimpleCommunicator) -> Ranks {
         let (rank, size) = (world.rank() as usize, world.size() as usize);
         Ranks {
             world,
@@ -588,8 +588,8 @@ impl Crew for Ranks {
         c.cloud_counts.inserted = inserted;
         c.cloud_counts.removed = removed;
         c.floor_energy = floor_energy;
+        // Its neighbours for the fragments (the cells' round-off does not matter to them).
         let mut whole = Simulation::restart(c);
-        whole.shared_grid = true;
         whole.rebuild();
         Some(Cow::Owned(whole))
     }

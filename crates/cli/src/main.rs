@@ -4,7 +4,6 @@
 use anyhow::{anyhow, Result};
 use clap::{Parser, Subcommand};
 use hefp::run::{self, Crew, RunPlan, Start, Verbosity};
-use hefp_core::Simulation;
 use hefp_scenario::Scenario;
 use std::path::{Path, PathBuf};
 
@@ -193,7 +192,6 @@ fn restart(dir: &Path, verbosity: Verbosity, crew: &mut dyn Crew) -> Result<()> 
     let scenario = Scenario::load(&dir.join("scenario.toml")).map_err(|e| anyhow!("{e}"))?;
     let plan = RunPlan::from_scenario(&scenario);
     let state = run::load_checkpoint(dir)?;
-    crew.check(&Simulation::restart(state.sim.clone()))?;
     if verbosity != Verbosity::Quiet {
         eprintln!(
             "hefp {}: resuming `{}` at t = {:e} s (step {}) in {}",
