@@ -44,15 +44,25 @@
 //! cloud's order of their parents (a step splits only where nothing merged, anywhere:
 //! [`Team::any_rank`]).
 //!
-//! **Not distributed yet** (refused with a message before the run starts):
-//! self-gravity (its sums are global; uniform gravity is distributed), MHD (its
+//! **Gravity.** A uniform field is local. Self-gravity's sums run over the whole
+//! cloud: twice a step (at the step's start and after the predictor) every rank
+//! gathers every rank's own particles' places, masses and spacings (six words each) in
+//! the cloud's order, and sums their field at its own particles and its halo
+//! ([`gravity::Field::evaluate_at`]), as one rank sums it over the cloud. That is the
+//! whole cloud on every rank and the whole field's cost on every rank (`O(N log N +
+//! N L)` for Legendre order L): it does not shrink with more ranks, but it is a small
+//! part of a step (one sweep of a sorted list, where the step builds stencils and
+//! fluxes for every particle), and the cloud is already whole on every rank at the
+//! start ([`Crew::share`]).
+//!
+//! **Not distributed yet** (refused with a message before the run starts): MHD (its
 //! implicit solves and the drive's exterior) and periodic sides.
 
 use crate::run::{Crew, Tally};
 use anyhow::{bail, Result};
 use hefp_core::boundary::SideKind;
 use hefp_core::diagnostics::Totals;
-use hefp_core::gravity::Gravity;
+use hefp_core::gravity::{self, Gravity, Sources};
 use hefp_core::team::Team;
 use hefp_core::timestep::{Choice, Limit};
 use hefp_core::{Particles, Simulation, StepReport};
@@ -102,9 +112,7 @@ pub struct Ranks {
 
 /// Why a scenario cannot run on several ranks yet, if it cannot.
 fn unsupported(sim: &Simulation) -> Option<&'static str> {
-    if matches!(sim.gravity, Some(Gravity::SelfGravity { .. })) {
-        Some("self-gravity is not distributed yet: run it on one machine (without mpirun)")
-    } else if sim.mhd.is_some() {
+    if sim.mhd.is_some() {
         Some("MHD is not distributed yet: run it on one machine (without mpirun)")
     } else if sim.domain.sides.contains(&SideKind::Periodic) {
         Some("periodic sides are not distributed yet: run it on one machine (without mpirun)")
@@ -366,6 +374,27 @@ impl Ranks {
         }
     }
 
+    /// Every rank's own particles' places, masses and spacings, in the cloud's order:
+    /// self-gravity's sources.
+    fn sources(&mut self, p: &Particles, sources: &mut Sources) {
+        let start = Instant::now();
+        let own = (0..p.len()).filter(|&i| !p.halo[i]);
+        let words: Vec<u64> = own
+            .flat_map(|i| {
+                [p.order[i], p.id[i], p.x[i].to_bits(), p.y[i].to_bits(), p.mass[i].to_bits(), p.h[i].to_bits()]
+            })
+            .collect();
+        let (all, _) = self.all_gather(&words);
+        let mut rings: Vec<&[u64]> = all.chunks_exact(6).collect();
+        rings.sort_unstable_by_key(|w| (w[0], w[1]));
+        let columns = [&mut sources.x, &mut sources.y, &mut sources.mass, &mut sources.h];
+        for (k, column) in columns.into_iter().enumerate() {
+            column.clear();
+            column.extend(rings.iter().map(|w| f64::from_bits(w[2 + k])));
+        }
+        self.waited += start.elapsed().as_secs_f64();
+    }
+
     /// The whole cloud's particles, on the leader, in the cloud's order.
     fn gather(&self, p: &Particles) -> Option<Particles> {
         let mut words = Vec::with_capacity((p.len() * Particles::PACKED_WORDS).max(1));
@@ -449,6 +478,11 @@ impl Team for Ranks {
         let start = Instant::now();
         self.exchange_halo(particles, search_factor);
         self.waited += start.elapsed().as_secs_f64();
+    }
+
+    fn gravity_sources(&mut self, particles: &Particles, sources: &mut Sources) -> bool {
+        self.sources(particles, sources);
+        true
     }
 
     fn any_rank(&mut self, flag: bool) -> bool {
@@ -565,8 +599,15 @@ impl Crew for Ranks {
         }
         sort(&mut since);
         let mut totals = unpack(&words).adding(&since, |_| true);
-        if let Some(Gravity::Uniform { g }) = sim.gravity {
-            totals.gravitational = g * moment(words[7], &since, &|_| true);
+        match sim.gravity {
+            Some(Gravity::Uniform { g }) => totals.gravitational = g * moment(words[7], &since, &|_| true),
+            Some(gravity @ Gravity::SelfGravity { .. }) => {
+                // ½ Σ m Φ needs the whole cloud's field: every rank sums it alike.
+                let mut s = Sources::default();
+                self.sources(p, &mut s);
+                totals.gravitational = gravity::potential_energy(&gravity, &s.x, &s.y, &s.mass, &s.h);
+            }
+            None => {}
         }
         let c = &sim.cloud_counts;
         let own = sim.particles.halo.iter().filter(|&&h| !h).count() as u64;

@@ -1,8 +1,8 @@
 //! Distributed runs (the `mpi` feature, `mpirun` from Open MPI): a run on 2 and on 3
 //! ranks ends with the bits of the same run on 1, for a gas (Sedov's blast), a solid
 //! with strength (a Taylor anvil, RZ), a detonation under uniform gravity (programmed
-//! burn and JWL products driving a copper disc, RZ) and a gas cloud expanding into vacuum whose particles
-//! split; a checkpoint written by 2 ranks restarts on 3
+//! burn and JWL products driving a copper disc, RZ), a gas cloud expanding into vacuum whose particles
+//! split and a body striking the Earth under its self-gravity (Legendre order 16, RZ); a checkpoint written by 2 ranks restarts on 3
 //! to the bits of the uninterrupted run on 1; each rank writes its piece of every
 //! output and the leader the `.pvtp` that joins them.
 #![cfg(feature = "mpi")]
@@ -69,6 +69,13 @@ fn checkpoint(dir: &Path) -> RunState {
     load_checkpoint(dir).unwrap_or_else(|e| panic!("{e:#}"))
 }
 
+/// The repository's scenario `scenarios/NAME`, up to its `[output]` table.
+fn before_output(name: &str) -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios").join(name);
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    text[..text.find("[output]").unwrap_or(text.len())].to_string()
+}
+
 /// `[output]` with one frame and a checkpoint at the end time `end` (s).
 fn output(end: f64) -> String {
     format!("[output]\ntimes = [{end:e}]\nfields = [\"rho\", \"p\"]\ncheckpoint_every = {end:e}\n")
@@ -80,10 +87,7 @@ fn two_and_three_ranks_give_the_bits_of_one() {
     let sedov =
         hefp::verification::sedov_text(false, 40, false).expect("sedov").replace("end_time = 1.0", "end_time = 0.2")
             + &output(0.2);
-    let taylor =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/gallery/taylor_anvil.toml"))
-            .expect("gallery scenario");
-    let taylor = taylor[..taylor.find("[output]").expect("an [output] table")]
+    let taylor = before_output("gallery/taylor_anvil.toml")
         .replace("end_time = 100e-6", "end_time = 15e-6")
         .replace("spacing = 0.0003175 ", "spacing = 0.000381 ")
         + &output(15e-6);
@@ -91,25 +95,29 @@ fn two_and_three_ranks_give_the_bits_of_one() {
     let detonation = DETONATION.to_string() + "[gravity]\ntype = \"uniform\"\ng = 9.81\n" + &output(3e-6);
     // Particles split as the gas thins out: the halves get the same ids on any number
     // of ranks.
-    let cloud = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../scenarios/examples/gas_cloud_into_vacuum.toml"
-    ))
-    .expect("example scenario");
-    let cloud = cloud[..cloud.find("[output]").unwrap_or(cloud.len())]
+    let cloud = before_output("examples/gas_cloud_into_vacuum.toml")
         .replace("end_time = 0.5 ", "end_time = 0.3 ")
         .replace("spacing = 0.025 ", "spacing = 0.05 ")
         + &output(0.3);
-    for (name, text) in
-        [("sedov", sedov), ("taylor_anvil", taylor), ("detonation", detonation), ("gas_cloud_into_vacuum", cloud)]
-    {
+    // The whole cloud's self-gravity, summed on every rank from every rank's particles.
+    let impact = before_output("gallery/subgiant_impact.toml")
+        .replace("end_time = 7200.0 ", "end_time = 300.0 ")
+        .replace("spacing = 1.0e5 ", "spacing = 2.5e5 ")
+        + &output(300.0);
+    for (name, text) in [
+        ("sedov", sedov),
+        ("taylor_anvil", taylor),
+        ("detonation", detonation),
+        ("gas_cloud_into_vacuum", cloud),
+        ("subgiant_impact", impact),
+    ] {
         let dirs = runs(parent.path(), name, &text, &[2, 3]);
         let one = checkpoint(&dirs[0]);
         assert!(one.sim.step > 50, "{name}: only {} steps", one.sim.step);
         if name == "gas_cloud_into_vacuum" {
             assert!(one.sim.cloud_counts.inserted > 50, "{name}: {} inserted", one.sim.cloud_counts.inserted);
         }
-        if name == "detonation" {
+        if name == "detonation" || name == "subgiant_impact" {
             // The gravitational energy (column 16) is in the diagnostics compared.
             let last = one.csv.lines().last().expect("a row");
             let g: f64 = last.split(',').nth(15).and_then(|v| v.parse().ok()).expect("gravitational_J");

@@ -22,6 +22,9 @@
 //!   the spread shells are prefix sums over their inner and outer edges sorted by
 //!   radius (ties by index), so the field costs `O(N log N + N L)`, serially in a
 //!   fixed order: the same at any thread count. Potential energy `½ Σ m Φ`.
+//!   A distributed run sums the field of every rank's rings ([`Sources`], gathered in
+//!   the cloud's order) at its own particles and its halo: the sweep's sums at a radius
+//!   depend only on the sources, so a particle gets the bits it gets on one rank.
 //!   `G = 6.672 × 10⁻¹¹ m³/(kg s²)`, the seed's value (55).
 
 use rayon::prelude::*;
@@ -51,6 +54,8 @@ pub struct Field {
     by_radius: Vec<Ring>,
     by_start: Vec<Ring>,
     by_end: Vec<Ring>,
+    /// The points the field is wanted at, where they are not the rings, by radius.
+    at: Vec<Ring>,
 }
 
 /// What the sweep reads of a ring, carried with it in sorted order (no scattered reads).
@@ -66,6 +71,17 @@ struct Ring {
     index: u32,
 }
 
+/// The rings of the whole cloud where it is spread over the ranks of a distributed run:
+/// every rank's own particles' places `(x, y)` (m), masses (kg) and spacings (m), in the
+/// cloud's order, the sources of the field each rank sums at its particles.
+#[derive(Clone, Debug, Default)]
+pub struct Sources {
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub mass: Vec<f64>,
+    pub h: Vec<f64>,
+}
+
 /// `P_0(μ) … P_L(μ)` into `p` (length L + 1), by Bonnet's recurrence.
 fn legendre(mu: f64, p: &mut [f64]) {
     p[0] = 1.0;
@@ -75,6 +91,20 @@ fn legendre(mu: f64, p: &mut [f64]) {
     for l in 2..p.len() {
         let lf = l as f64;
         p[l] = ((2.0 * lf - 1.0) * mu * p[l - 1] - (lf - 1.0) * p[l - 2]) / lf;
+    }
+}
+
+/// `R^(l+1)` into `up` and the antiderivative of `R^−(l+1)`, `F_l(R)` (`ln R` for l = 0,
+/// `−R^−l / l` above), into `anti`, for l = 0 … L (both of length L + 1), by running
+/// products rather than a power per order (the sweep's cost at high order).
+fn powers(r: f64, up: &mut [f64], anti: &mut [f64]) {
+    let inv = 1.0 / r;
+    let (mut rl1, mut inv_l) = (r, 1.0);
+    for l in 0..up.len() {
+        up[l] = rl1;
+        anti[l] = if l == 0 { r.ln() } else { -inv_l / l as f64 };
+        rl1 *= r;
+        inv_l *= inv;
     }
 }
 
@@ -150,11 +180,41 @@ impl Field {
                     phi[i] = g * y[i];
                 }
             }
-            Gravity::SelfGravity { centre, order } => self.self_gravity(centre, order, (x, y), mass, h, (gx, gy, phi)),
+            Gravity::SelfGravity { centre, order } => {
+                self.self_gravity(centre, order, (x, y), mass, h, None, (gx, gy, phi))
+            }
         }
     }
 
-    /// The field of the rings at the rings themselves (see the module's notes).
+    /// Self-gravity's acceleration and potential, as [`Field::evaluate`] gives them, at
+    /// the points `(x, y)` (m) from the rings `sources` (the whole cloud, of which the
+    /// points are part or lie near it): a point where a source lies gets that source's
+    /// bits. A uniform field is evaluated at the points.
+    #[allow(clippy::too_many_arguments)]
+    pub fn evaluate_at(
+        &mut self,
+        gravity: &Gravity,
+        sources: &Sources,
+        (x, y): (&[f64], &[f64]),
+        gx: &mut Vec<f64>,
+        gy: &mut Vec<f64>,
+        phi: &mut Vec<f64>,
+    ) {
+        match *gravity {
+            Gravity::Uniform { .. } => self.evaluate(gravity, x, y, &[], &[], gx, gy, phi),
+            Gravity::SelfGravity { centre, order } => {
+                for v in [&mut *gx, &mut *gy, &mut *phi] {
+                    v.clear();
+                    v.resize(x.len(), 0.0);
+                }
+                let s = sources;
+                self.self_gravity(centre, order, (&s.x, &s.y), &s.mass, &s.h, Some((x, y)), (gx, gy, phi))
+            }
+        }
+    }
+
+    /// The field of the rings at the rings themselves, or at the points `targets` (see
+    /// the module's notes).
     #[allow(clippy::too_many_arguments)]
     fn self_gravity(
         &mut self,
@@ -163,6 +223,7 @@ impl Field {
         (x, y): (&[f64], &[f64]),
         mass: &[f64],
         h: &[f64],
+        targets: Option<(&[f64], &[f64])>,
         (gx, gy, phi): (&mut [f64], &mut [f64], &mut [f64]),
     ) {
         let n = x.len();
@@ -174,15 +235,27 @@ impl Field {
         // within range at any order.
         let scale = (0..n).map(|i| x[i].hypot(y[i] - centre) + 0.5 * h[i]).fold(0.0, f64::max);
         let inv_scale = 1.0 / scale;
-        self.by_radius.clear();
-        self.by_radius.extend((0..n).map(|i| {
-            let (rx, rz) = (x[i] * inv_scale, (y[i] - centre) * inv_scale);
+        // A point's radius and direction about the centre, scaled.
+        let place = |x: f64, y: f64| {
+            let (rx, rz) = (x * inv_scale, (y - centre) * inv_scale);
             let r = rx.hypot(rz);
             let (mu, sin) = if r > 0.0 { (rz / r, rx / r) } else { (1.0, 0.0) };
+            (r, mu, sin)
+        };
+        self.by_radius.clear();
+        self.by_radius.extend((0..n).map(|i| {
+            let (r, mu, sin) = place(x[i], y[i]);
             let half = 0.5 * h[i] * inv_scale;
             let (start, end) = ((r - half).max(0.0), r + half);
             Ring { key: r, density: mass[i] / (end - start), mu, sin, index: i as u32 }
         }));
+        self.at.clear();
+        if let Some((tx, ty)) = targets {
+            self.at.extend((0..tx.len()).map(|i| {
+                let (r, mu, sin) = place(tx[i], ty[i]);
+                Ring { key: r, density: 0.0, mu, sin, index: i as u32 }
+            }));
+        }
         let half = |q: &Ring| 0.5 * h[q.index as usize] * inv_scale;
         self.by_start.clear();
         self.by_start.extend(self.by_radius.iter().map(|q| Ring { key: (q.key - half(q)).max(0.0), ..*q }));
@@ -190,42 +263,43 @@ impl Field {
         self.by_end.extend(self.by_radius.iter().map(|q| Ring { key: q.key + half(q), ..*q }));
         // A total order (ties by index), so the parallel sort gives the same sequence
         // at any thread count.
-        for list in [&mut self.by_radius, &mut self.by_start, &mut self.by_end] {
+        for list in [&mut self.by_radius, &mut self.by_start, &mut self.by_end, &mut self.at] {
             list.par_sort_unstable_by(|a, b| a.key.total_cmp(&b.key).then(a.index.cmp(&b.index)));
         }
-        // ∫ R^−(l+1) dR: ln R for l = 0, −R^−l / l above.
-        let antiderivative = |l: usize, r: f64| if l == 0 { r.ln() } else { -r.powi(-(l as i32)) / l as f64 };
         // Per order, over the shells whose start (or end) lies below the current radius:
-        // Σ c, Σ c R^(l+1) and Σ c F(R) at those edges, with c = density × P_l(μ).
+        // Σ c, Σ c R^(l+1) and Σ c F(R) at those edges, with c = density × P_l(μ) and
+        // F the antiderivative of R^−(l+1) (`powers`).
         let mut sums = vec![[0.0f64; 6]; l1];
         // Σ c F(edge) over every edge with F finite (a shell starting at the centre has
         // F(0) = −∞ for l ≥ 1, and lies below every ring's radius).
         let mut totals = vec![[0.0f64; 2]; l1];
-        let mut p = vec![0.0; l1];
-        let add = |p: &mut [f64], q: &Ring, slot: usize, sums: &mut [[f64; 6]]| {
-            let edge = q.key;
-            legendre(q.mu, p);
-            for l in 0..l1 {
-                let c = q.density * p[l];
-                sums[l][3 * slot] += c;
-                sums[l][3 * slot + 1] += c * edge.powi(l as i32 + 1);
-                if edge > 0.0 {
-                    sums[l][3 * slot + 2] += c * antiderivative(l, edge);
-                }
-            }
-        };
+        let (mut p, mut up, mut anti) = (vec![0.0; l1], vec![0.0; l1], vec![0.0; l1]);
         for (slot, list) in [&self.by_start, &self.by_end].into_iter().enumerate() {
             for q in list.iter().filter(|q| q.key > 0.0) {
                 legendre(q.mu, &mut p);
+                powers(q.key, &mut up, &mut anti);
                 for l in 0..l1 {
-                    totals[l][slot] += q.density * p[l] * antiderivative(l, q.key);
+                    totals[l][slot] += q.density * p[l] * anti[l];
                 }
             }
         }
+        let mut add = |p: &mut [f64], q: &Ring, slot: usize, sums: &mut [[f64; 6]]| {
+            legendre(q.mu, p);
+            powers(q.key, &mut up, &mut anti);
+            for l in 0..l1 {
+                let c = q.density * p[l];
+                sums[l][3 * slot] += c;
+                sums[l][3 * slot + 1] += c * up[l];
+                if q.key > 0.0 {
+                    sums[l][3 * slot + 2] += c * anti[l];
+                }
+            }
+        };
         let (mut ks, mut ke) = (0, 0);
-        let mut dp = vec![0.0; l1];
+        let (mut dp, mut up_r, mut anti_r) = (vec![0.0; l1], vec![0.0; l1], vec![0.0; l1]);
         let gs = G * inv_scale * inv_scale;
-        for ring in self.by_radius.iter() {
+        let at = if targets.is_some() { &self.at } else { &self.by_radius };
+        for ring in at.iter() {
             let (r, i) = (ring.key, ring.index as usize);
             while ks < n && self.by_start[ks].key < r {
                 add(&mut p, &self.by_start[ks], 0, &mut sums);
@@ -240,6 +314,7 @@ impl Field {
             }
             legendre(ring.mu, &mut p);
             legendre_derivative(&p, &mut dp);
+            powers(r, &mut up_r, &mut anti_r);
             let (mut potential, mut d_r, mut d_mu) = (0.0, 0.0, 0.0);
             let mut rl = 1.0; // R^l
             for l in 0..l1 {
@@ -248,7 +323,7 @@ impl Field {
                 // Mass moments inside R (A) and outside it (B), each shell's mass
                 // spread evenly over its radii.
                 let a = (rl * r * (cs - ce) - (ds - de)) / (lf + 1.0);
-                let b = (totals[l][1] - fe) - (totals[l][0] - fs) + antiderivative(l, r) * (ce - cs);
+                let b = (totals[l][1] - fe) - (totals[l][0] - fs) + anti_r[l] * (ce - cs);
                 let inv = 1.0 / (rl * r); // R^−(l+1)
                 let radial = a * inv + b * rl;
                 potential += p[l] * radial;

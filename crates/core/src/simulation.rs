@@ -307,6 +307,7 @@ struct Workspace {
     headroom: Vec<f64>,
     /// Gravity's sums, and its acceleration (m/s²) and potential (J/kg) at each particle.
     field: gravity::Field,
+    sources: gravity::Sources,
     gx: Vec<f64>,
     gy: Vec<f64>,
     phi: Vec<f64>,
@@ -681,8 +682,8 @@ impl Simulation {
     }
 
     /// Stages 3–5: cells, burn at time `t`, EOS, stencils, gradients and rates of the
-    /// current state.
-    fn evaluate(&mut self, second: bool, t: f64) {
+    /// current state (the whole cloud's, of every rank of `team`, where a sum needs it).
+    fn evaluate(&mut self, second: bool, t: f64, team: &mut dyn crate::team::Team) {
         if second {
             self.update_cells();
         } else {
@@ -702,7 +703,15 @@ impl Simulation {
         w.points.update_states(p, &self.materials);
         match &self.gravity {
             Some(gravity) => {
-                w.field.evaluate(gravity, &p.x, &p.y, &p.mass, &p.h, &mut w.gx, &mut w.gy, &mut w.phi);
+                // Self-gravity's sources are the whole cloud: on several ranks, every
+                // rank's own particles.
+                let spread = matches!(gravity, Gravity::SelfGravity { .. }) && team.gravity_sources(p, &mut w.sources);
+                if spread {
+                    let at = (&p.x[..], &p.y[..]);
+                    w.field.evaluate_at(gravity, &w.sources, at, &mut w.gx, &mut w.gy, &mut w.phi);
+                } else {
+                    w.field.evaluate(gravity, &p.x, &p.y, &p.mass, &p.h, &mut w.gx, &mut w.gy, &mut w.phi);
+                }
                 w.points.set_gravity(&w.gx, &w.gy);
             }
             None => w.points.set_gravity(&[], &[]),
@@ -815,7 +824,7 @@ impl Simulation {
         if !self.cells_current() {
             self.rebuild();
         }
-        self.evaluate(false, self.time);
+        self.evaluate(false, self.time, team);
         let start = Instant::now();
         let ctl = Controls {
             cfl: self.numerics.cfl,
@@ -880,7 +889,7 @@ impl Simulation {
         let p = &mut self.particles;
         self.domain.reflect(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
         lap(&mut self.times.integrate, start);
-        self.evaluate(true, self.time + dt);
+        self.evaluate(true, self.time + dt, team);
         let start = Instant::now();
         // Corrector: Heun's mean of the two rates, from the saved start.
         let predicted = std::mem::replace(&mut self.particles, std::mem::take(&mut self.work.spare));

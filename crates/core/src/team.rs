@@ -10,6 +10,7 @@
 //! `reorder_every`, the Morton curve are laid over the whole cloud's box and spacings
 //! ([`Team::bounds`], [`Team::sum`]). A run on one machine is [`Alone`].
 
+use crate::gravity::Sources;
 use crate::particles::Particles;
 use crate::timestep::Choice;
 
@@ -30,6 +31,13 @@ pub trait Team {
     /// search radii `search_factor` spacings) afresh from the particles' own ranks, so
     /// that the cells the step ends with serve the next step too.
     fn renew_halo(&mut self, _particles: &mut Particles, _search_factor: f64) {}
+
+    /// Self-gravity's sources: every rank's own particles, gathered into `sources` in
+    /// the cloud's order; false where `particles` are the whole cloud (one machine),
+    /// their own sources.
+    fn gravity_sources(&mut self, _particles: &Particles, _sources: &mut Sources) -> bool {
+        false
+    }
 
     /// Whether `flag` holds on any rank.
     fn any_rank(&mut self, flag: bool) -> bool {
