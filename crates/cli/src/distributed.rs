@@ -55,15 +55,26 @@
 //! fluxes for every particle), and the cloud is already whole on every rank at the
 //! start ([`Crew::share`]).
 //!
-//! **Not distributed yet** (refused with a message before the run starts): MHD (its
-//! implicit solves and the drive's exterior) and periodic sides.
+//! **Ideal MHD.** The field is carried by the particles and acts through their faces:
+//! local. Three things are the whole cloud's: which free faces see the vacuum outside
+//! the bodies, where the drive presses ([`hefp_core::physics::exterior`]: a flood over
+//! a grid of every rank's particles, gathered as self-gravity's are, at each stage);
+//! the drive's step limit (each rank bisects for its own particles, and the least step
+//! is everyone's: the bisection's test holds for the whole cloud at a step exactly
+//! when it holds for every rank); and the energy the drive delivers, summed in the
+//! cloud's order ([`Team::cloud_sum`], rank after rank as the totals are). The pinch's
+//! radii are taken from the gathered cloud every step.
+//!
+//! **Not distributed yet** (refused with a message before the run starts): non-ideal
+//! MHD (its implicit solves: resistivity, conduction, radiation, the ions' viscosity;
+//! and the terms that go with them) and periodic sides.
 
 use crate::run::{Crew, Tally};
 use anyhow::{bail, Result};
 use hefp_core::boundary::SideKind;
 use hefp_core::diagnostics::Totals;
-use hefp_core::gravity::{self, Gravity, Sources};
-use hefp_core::team::Team;
+use hefp_core::gravity::{self, Gravity};
+use hefp_core::team::{Team, Whole};
 use hefp_core::timestep::{Choice, Limit};
 use hefp_core::{Particles, Simulation, StepReport};
 use mpi::collective::SystemOperation;
@@ -112,8 +123,18 @@ pub struct Ranks {
 
 /// Why a scenario cannot run on several ranks yet, if it cannot.
 fn unsupported(sim: &Simulation) -> Option<&'static str> {
-    if sim.mhd.is_some() {
-        Some("MHD is not distributed yet: run it on one machine (without mpirun)")
+    let ideal = |m: &hefp_core::mhd::Mhd| {
+        let local = hefp_core::mhd::Mhd {
+            current: m.current.clone(),
+            field: m.field.clone(),
+            ambient_pressure: m.ambient_pressure,
+            plasma: m.plasma,
+            ..Default::default()
+        };
+        *m == local
+    };
+    if sim.mhd.as_ref().is_some_and(|m| !ideal(m)) {
+        Some("non-ideal MHD (resistivity, conduction, radiation, two temperatures, ionisation, the Hall and thermoelectric terms, the ions' viscosity) is not distributed yet: run it on one machine (without mpirun); ideal MHD is")
     } else if sim.domain.sides.contains(&SideKind::Periodic) {
         Some("periodic sides are not distributed yet: run it on one machine (without mpirun)")
     } else {
@@ -374,9 +395,8 @@ impl Ranks {
         }
     }
 
-    /// Every rank's own particles' places, masses and spacings, in the cloud's order:
-    /// self-gravity's sources.
-    fn sources(&mut self, p: &Particles, sources: &mut Sources) {
+    /// Every rank's own particles' places, masses and spacings, in the cloud's order.
+    fn whole(&mut self, p: &Particles, whole: &mut Whole) {
         let start = Instant::now();
         let own = (0..p.len()).filter(|&i| !p.halo[i]);
         let words: Vec<u64> = own
@@ -387,7 +407,7 @@ impl Ranks {
         let (all, _) = self.all_gather(&words);
         let mut rings: Vec<&[u64]> = all.chunks_exact(6).collect();
         rings.sort_unstable_by_key(|w| (w[0], w[1]));
-        let columns = [&mut sources.x, &mut sources.y, &mut sources.mass, &mut sources.h];
+        let columns = [&mut whole.x, &mut whole.y, &mut whole.mass, &mut whole.h];
         for (k, column) in columns.into_iter().enumerate() {
             column.clear();
             column.extend(rings.iter().map(|w| f64::from_bits(w[2 + k])));
@@ -480,9 +500,35 @@ impl Team for Ranks {
         self.waited += start.elapsed().as_secs_f64();
     }
 
-    fn gravity_sources(&mut self, particles: &Particles, sources: &mut Sources) -> bool {
-        self.sources(particles, sources);
+    fn gather_whole(&mut self, particles: &Particles, whole: &mut Whole) -> bool {
+        self.whole(particles, whole);
         true
+    }
+
+    fn cloud_sum(&mut self, p: &Particles, values: &[f64]) -> f64 {
+        let start = Instant::now();
+        // Rank after rank over the ranges, then those born since the ranges were drawn
+        // (as in `tally`).
+        let mut sum = 0.0f64;
+        if self.rank > 0 {
+            self.world.process_at_rank(self.rank as i32 - 1).receive_into(&mut sum);
+        }
+        let born = self.born_from;
+        sum = (0..p.len()).filter(|&i| !p.halo[i] && p.id[i] < born).fold(sum, |s, i| s + values[i]);
+        if self.rank + 1 < self.size {
+            self.world.process_at_rank(self.rank as i32 + 1).send(&sum);
+        }
+        self.world.process_at_rank(self.size as i32 - 1).broadcast_into(&mut sum);
+        let since: Vec<u64> = (0..p.len())
+            .filter(|&i| !p.halo[i] && p.id[i] >= born)
+            .flat_map(|i| [p.order[i], p.id[i], values[i].to_bits()])
+            .collect();
+        let (all, _) = self.all_gather(&since);
+        let mut since: Vec<&[u64]> = all.chunks_exact(3).collect();
+        since.sort_unstable_by_key(|w| (w[0], w[1]));
+        sum = since.iter().fold(sum, |s, w| s + f64::from_bits(w[2]));
+        self.waited += start.elapsed().as_secs_f64();
+        sum
     }
 
     fn any_rank(&mut self, flag: bool) -> bool {
@@ -587,7 +633,6 @@ impl Crew for Ranks {
         if self.rank + 1 < self.size {
             self.world.process_at_rank(self.rank as i32 + 1).send(&words[..]);
         }
-        // A drive and radiation (MHD) are not distributed: their energies are zero.
         self.world.process_at_rank(self.size as i32 - 1).broadcast_into(&mut words[..]);
         let mut unplaced = Vec::new();
         for i in (0..p.len()).filter(|&i| !p.halo[i] && p.id[i] >= born) {
@@ -599,12 +644,14 @@ impl Crew for Ranks {
         }
         sort(&mut since);
         let mut totals = unpack(&words).adding(&since, |_| true);
+        // Summed in the cloud's order every step (Team::cloud_sum): the same on every rank.
+        (totals.driven, totals.radiated) = (sim.driven_energy, sim.radiated_energy);
         match sim.gravity {
             Some(Gravity::Uniform { g }) => totals.gravitational = g * moment(words[7], &since, &|_| true),
             Some(gravity @ Gravity::SelfGravity { .. }) => {
                 // ½ Σ m Φ needs the whole cloud's field: every rank sums it alike.
-                let mut s = Sources::default();
-                self.sources(p, &mut s);
+                let mut s = Whole::default();
+                self.whole(p, &mut s);
                 totals.gravitational = gravity::potential_energy(&gravity, &s.x, &s.y, &s.mass, &s.h);
             }
             None => {}
@@ -650,6 +697,12 @@ impl Crew for Ranks {
     fn own_only(&mut self, sim: &mut Simulation) {
         drop_halo(&mut sim.particles);
         self.halo_fresh = false;
+    }
+
+    fn cloud(&mut self, sim: &Simulation) -> Option<Whole> {
+        let mut whole = Whole::default();
+        self.whole(&sim.particles, &mut whole);
+        Some(whole)
     }
 
     fn any(&mut self, flag: bool) -> bool {

@@ -278,16 +278,30 @@ pub struct ImplosionResult {
     pub energy_change: f64,
 }
 
+/// The particles' places (m) and masses (kg) a pinch's radii are measured from: a
+/// simulation's own, or the whole cloud of a distributed run's ranks.
+#[derive(Clone, Copy)]
+pub struct Cloud<'a> {
+    pub x: &'a [f64],
+    pub y: &'a [f64],
+    pub mass: &'a [f64],
+}
+
+impl<'a> Cloud<'a> {
+    pub fn of(p: &'a hefp_core::Particles) -> Cloud<'a> {
+        Cloud { x: &p.x, y: &p.y, mass: &p.mass }
+    }
+}
+
 /// The outer radius of the pinch: the mass-weighted mean radius of the particles whose
 /// radius is within a spacing of the largest (over the whole column).
-fn outer_radius(sim: &Simulation, spacing: f64) -> f64 {
-    let p = &sim.particles;
-    let rmax = p.x.iter().copied().fold(0.0, f64::max);
+fn outer_radius(c: Cloud, spacing: f64) -> f64 {
+    let rmax = c.x.iter().copied().fold(0.0, f64::max);
     let (mut sum, mut w) = (0.0, 0.0);
-    for i in 0..p.len() {
-        if p.x[i] > rmax - spacing {
-            sum += p.mass[i] * p.x[i];
-            w += p.mass[i];
+    for i in 0..c.x.len() {
+        if c.x[i] > rmax - spacing {
+            sum += c.mass[i] * c.x[i];
+            w += c.mass[i];
         }
     }
     if w > 0.0 {
@@ -303,13 +317,12 @@ const MASS_FRACTION: f64 = 0.9;
 /// The radius (m) inside which [`MASS_FRACTION`] of the pinch's mass lies, of the
 /// particles within `band` (mid-height and half-height, m) if given; `sorted` is
 /// workspace.
-fn mass_radius(sim: &Simulation, band: Option<(f64, f64)>, sorted: &mut Vec<(f64, f64)>) -> f64 {
-    let p = &sim.particles;
+fn mass_radius(c: Cloud, band: Option<(f64, f64)>, sorted: &mut Vec<(f64, f64)>) -> f64 {
     sorted.clear();
     sorted.extend(
-        (0..p.len())
-            .filter(|&i| band.is_none_or(|(mid, half)| (p.y[i] - mid).abs() < half))
-            .map(|i| (p.x[i], p.mass[i])),
+        (0..c.x.len())
+            .filter(|&i| band.is_none_or(|(mid, half)| (c.y[i] - mid).abs() < half))
+            .map(|i| (c.x[i], c.mass[i])),
     );
     sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
     let total: f64 = sorted.iter().map(|s| s.1).sum();
@@ -356,7 +369,7 @@ impl RadiusTrack {
     /// driven by a current.
     pub fn of(sim: &Simulation) -> Option<RadiusTrack> {
         let p = &sim.particles;
-        if !sim.geometry.is_axisymmetric() || sim.mhd.as_ref()?.current.is_none() || p.is_empty() {
+        if !RadiusTrack::wanted(sim) || p.is_empty() {
             return None;
         }
         let mut h = p.h.clone();
@@ -366,7 +379,7 @@ impl RadiusTrack {
         let rho0 = p.mass.iter().zip(&p.rho).map(|(m, r)| m * r).sum::<f64>() / mass;
         let [y0, y1] = [sim.domain.min[1], sim.domain.max[1]];
         let mut track = RadiusTrack {
-            r0: outer_radius(sim, spacing) + 0.5 * spacing,
+            r0: outer_radius(Cloud::of(p), spacing) + 0.5 * spacing,
             rho0,
             spacing,
             mid: 0.5 * (y0 + y1),
@@ -374,16 +387,21 @@ impl RadiusTrack {
             csv: RADIUS_HEADER.to_string(),
             sorted: Vec::new(),
         };
-        track.record(sim);
+        track.record(sim.time, Cloud::of(p));
         Some(track)
     }
 
-    /// Appends the simulation's radii now.
-    pub fn record(&mut self, sim: &Simulation) {
-        let outer = outer_radius(sim, self.spacing) + 0.5 * self.spacing;
-        let whole = mass_radius(sim, None, &mut self.sorted);
-        let middle = mass_radius(sim, Some((self.mid, self.half_band)), &mut self.sorted);
-        let _ = writeln!(self.csv, "{:.9e},{:.9e},{:.9e},{:.9e}", sim.time, outer, whole, middle);
+    /// Whether a run of `sim` keeps a track: axisymmetric and driven by a current.
+    pub fn wanted(sim: &Simulation) -> bool {
+        sim.geometry.is_axisymmetric() && sim.mhd.as_ref().is_some_and(|m| m.current.is_some())
+    }
+
+    /// Appends the radii of the whole `cloud` at time `time` (s).
+    pub fn record(&mut self, time: f64, cloud: Cloud) {
+        let outer = outer_radius(cloud, self.spacing) + 0.5 * self.spacing;
+        let whole = mass_radius(cloud, None, &mut self.sorted);
+        let middle = mass_radius(cloud, Some((self.mid, self.half_band)), &mut self.sorted);
+        let _ = writeln!(self.csv, "{:.9e},{:.9e},{:.9e},{:.9e}", time, outer, whole, middle);
     }
 
     /// Writes `pinch_radius.csv` and `pinch_radius.png` into `dir`, the snowplow's
@@ -429,7 +447,7 @@ pub fn implosion(text: &str, name: &str, end: f64, every: f64) -> Result<Implosi
     let spacing = body.lattice.spacing;
     let rho0 = body.state.density;
     let mut sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
-    let r0 = outer_radius(&sim, spacing) + 0.5 * spacing;
+    let r0 = outer_radius(Cloud::of(&sim.particles), spacing) + 0.5 * spacing;
     let sheet = snowplow::trajectory(rho0, r0, |t| current.at(t), 0.01 * r0, end, 200_000);
     let e0 = sim.totals().balance();
     let mut trajectory = Vec::new();
@@ -439,13 +457,14 @@ pub fn implosion(text: &str, name: &str, end: f64, every: f64) -> Result<Implosi
     while t < end {
         t = (t + every).min(end);
         run_steps(&mut sim, t)?;
-        let r = outer_radius(&sim, spacing) + 0.5 * spacing;
+        let r = outer_radius(Cloud::of(&sim.particles), spacing) + 0.5 * spacing;
         let Some(exact) = snowplow::radius_at(&sheet, t) else { break };
         trajectory.push((t, r, exact));
         if exact > 0.1 * r0 {
             worst = worst.max((r / exact - 1.0).abs());
             if exact < MASS_FRACTION.sqrt() * r0 {
-                mass_worst = mass_worst.max((mass_radius(&sim, None, &mut sorted) / exact - 1.0).abs());
+                mass_worst =
+                    mass_worst.max((mass_radius(Cloud::of(&sim.particles), None, &mut sorted) / exact - 1.0).abs());
             }
         }
     }

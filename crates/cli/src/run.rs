@@ -23,9 +23,10 @@
 //! from it at every step.
 
 use crate::frames::{self, Derived};
-use crate::pinch::RadiusTrack;
+use crate::pinch::{Cloud, RadiusTrack};
 use anyhow::{Context, Result};
 use hefp_core::diagnostics::Totals;
+use hefp_core::team::Whole;
 use hefp_core::Simulation;
 use hefp_output::{atomic, lineplot, picture, vtk};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -75,6 +76,11 @@ pub trait Crew {
     fn own_only(&mut self, _sim: &mut Simulation) {}
     /// What the manifest records of how the run was shared out (collective).
     fn report(&mut self) -> serde_json::Value;
+    /// The places, masses and spacings of every rank's particles, on every rank
+    /// (collective); `None` where the simulation's own particles are the whole cloud.
+    fn cloud(&mut self, _sim: &Simulation) -> Option<Whole> {
+        None
+    }
     /// Whether `flag` holds on any rank.
     fn any(&mut self, flag: bool) -> bool;
     /// Whether this rank writes the run's own files (diagnostics, pictures, manifest,
@@ -303,9 +309,12 @@ impl Writer<'_> {
         Ok(())
     }
 
-    fn record(&mut self, sim: &Simulation, tally: &Tally) {
+    /// Appends a row of diagnostics, and of the pinch's radii from `whole` (the ranks'
+    /// cloud; the simulation's own particles without).
+    fn record(&mut self, sim: &Simulation, tally: &Tally, whole: Option<&Whole>) {
         if let Some(track) = &mut self.radius {
-            track.record(sim);
+            let cloud = whole.map_or(Cloud::of(&sim.particles), |w| Cloud { x: &w.x, y: &w.y, mass: &w.mass });
+            track.record(sim.time, cloud);
         }
         let t = &tally.totals;
         let (dt, limit) = sim.last_dt.map_or((0.0, "none"), |c| (c.dt, c.limit.name()));
@@ -424,7 +433,7 @@ pub fn run_with(
             let tally = crew.tally(&sim);
             if let Some(whole) = crew.whole(&sim) {
                 atomic::write(&dir.join("scenario.toml"), plan.scenario_text.as_bytes())?;
-                w.record(&sim, &tally);
+                w.record(&sim, &tally, None);
                 // The track records its first row as it starts.
                 w.radius = RadiusTrack::of(&whole);
                 w.output(&sim, Some(&whole), crew.piece())?;
@@ -472,8 +481,9 @@ pub fn run_with(
             }
         };
         let tally = crew.tally(&sim);
+        let whole = if RadiusTrack::wanted(&sim) { crew.cloud(&sim) } else { None };
         if leader {
-            w.record(&sim, &tally);
+            w.record(&sim, &tally, whole.as_ref());
         }
         if sim.time >= stop {
             crew.own_only(&mut sim);

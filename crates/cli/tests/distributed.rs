@@ -2,7 +2,8 @@
 //! ranks ends with the bits of the same run on 1, for a gas (Sedov's blast), a solid
 //! with strength (a Taylor anvil, RZ), a detonation under uniform gravity (programmed
 //! burn and JWL products driving a copper disc, RZ), a gas cloud expanding into vacuum whose particles
-//! split and a body striking the Earth under its self-gravity (Legendre order 16, RZ); a checkpoint written by 2 ranks restarts on 3
+//! split, a body striking the Earth under its self-gravity (Legendre order 16, RZ) and
+//! a Z-pinch in ideal MHD driven by its current (RZ); a checkpoint written by 2 ranks restarts on 3
 //! to the bits of the uninterrupted run on 1; each rank writes its piece of every
 //! output and the leader the `.pvtp` that joins them.
 #![cfg(feature = "mpi")]
@@ -104,7 +105,14 @@ fn two_and_three_ranks_give_the_bits_of_one() {
         .replace("end_time = 7200.0 ", "end_time = 300.0 ")
         .replace("spacing = 1.0e5 ", "spacing = 2.5e5 ")
         + &output(300.0);
+    // Ideal MHD: the drive's field on the surface that faces the vacuum outside (found
+    // over the whole cloud), its delivered energy summed in the cloud's order.
+    let pinch = before_output("gallery/pinch_ideal.toml")
+        .replace("end_time = 6.5e-7", "end_time = 3.0e-7")
+        .replace("spacing = 2.5e-4 ", "spacing = 5.0e-4 ")
+        + "[output]\nevery = 5.0e-8\nfields = [\"rho\"]\ncheckpoint_every = 3.0e-7\n";
     for (name, text) in [
+        ("pinch_ideal", pinch),
         ("sedov", sedov),
         ("taylor_anvil", taylor),
         ("detonation", detonation),
@@ -116,6 +124,16 @@ fn two_and_three_ranks_give_the_bits_of_one() {
         assert!(one.sim.step > 50, "{name}: only {} steps", one.sim.step);
         if name == "gas_cloud_into_vacuum" {
             assert!(one.sim.cloud_counts.inserted > 50, "{name}: {} inserted", one.sim.cloud_counts.inserted);
+        }
+        if name == "pinch_ideal" {
+            // The driven energy (column 18), and the pinch's radii from every rank.
+            let last = one.csv.lines().last().expect("a row");
+            let driven: f64 = last.split(',').nth(17).and_then(|v| v.parse().ok()).expect("driven_J");
+            assert!(driven > 0.0, "{name}: no driven energy in {last}");
+            let radii = |d: &Path| std::fs::read_to_string(d.join("pinch_radius.csv")).expect("pinch_radius.csv");
+            for dir in &dirs[1..] {
+                assert_eq!(radii(&dirs[0]), radii(dir), "{name}: the radii of {}", dir.display());
+            }
         }
         if name == "detonation" || name == "subgiant_impact" {
             // The gravitational energy (column 16) is in the diagnostics compared.

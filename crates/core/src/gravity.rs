@@ -22,11 +22,12 @@
 //!   the spread shells are prefix sums over their inner and outer edges sorted by
 //!   radius (ties by index), so the field costs `O(N log N + N L)`, serially in a
 //!   fixed order: the same at any thread count. Potential energy `½ Σ m Φ`.
-//!   A distributed run sums the field of every rank's rings ([`Sources`], gathered in
+//!   A distributed run sums the field of every rank's rings ([`Whole`], gathered in
 //!   the cloud's order) at its own particles and its halo: the sweep's sums at a radius
 //!   depend only on the sources, so a particle gets the bits it gets on one rank.
 //!   `G = 6.672 × 10⁻¹¹ m³/(kg s²)`, the seed's value (55).
 
+use crate::team::Whole;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -69,17 +70,6 @@ struct Ring {
     mu: f64,
     sin: f64,
     index: u32,
-}
-
-/// The rings of the whole cloud where it is spread over the ranks of a distributed run:
-/// every rank's own particles' places `(x, y)` (m), masses (kg) and spacings (m), in the
-/// cloud's order, the sources of the field each rank sums at its particles.
-#[derive(Clone, Debug, Default)]
-pub struct Sources {
-    pub x: Vec<f64>,
-    pub y: Vec<f64>,
-    pub mass: Vec<f64>,
-    pub h: Vec<f64>,
 }
 
 /// `P_0(μ) … P_L(μ)` into `p` (length L + 1), by Bonnet's recurrence.
@@ -194,7 +184,7 @@ impl Field {
     pub fn evaluate_at(
         &mut self,
         gravity: &Gravity,
-        sources: &Sources,
+        sources: &Whole,
         (x, y): (&[f64], &[f64]),
         gx: &mut Vec<f64>,
         gy: &mut Vec<f64>,

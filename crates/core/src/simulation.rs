@@ -307,7 +307,8 @@ struct Workspace {
     headroom: Vec<f64>,
     /// Gravity's sums, and its acceleration (m/s²) and potential (J/kg) at each particle.
     field: gravity::Field,
-    sources: gravity::Sources,
+    /// The whole cloud, gathered from the ranks of a distributed run.
+    whole: crate::team::Whole,
     gx: Vec<f64>,
     gy: Vec<f64>,
     phi: Vec<f64>,
@@ -316,6 +317,8 @@ struct Workspace {
     induction: Induction,
     eta: Vec<f64>,
     heat: Vec<f64>,
+    /// Each particle's mean rate of the drive's work over the step (W; W/m planar).
+    driven: Vec<f64>,
     /// Two temperatures: each particle's density (kg/m³) and `p/(ρ e)` (γ − 1 of an
     /// ideal gas) at the step's start, for the electrons' adiabatic compression.
     rho_start: Vec<f64>,
@@ -644,8 +647,13 @@ impl Simulation {
     /// for. The spacings stay those of the predictor's cells until the next step takes
     /// them from these (a restart, whose workspace is empty, then searches with the
     /// same radii as the uninterrupted run).
-    fn end_of_step_cells(&mut self) {
+    fn end_of_step_cells(&mut self, team: &mut dyn crate::team::Team) {
         self.rebuild();
+        // What the implicit steps after the step read of the drive's exterior (the next
+        // step's start finds it afresh).
+        if self.mhd.as_ref().is_some_and(|m| m.resistivity.is_some() || m.radiation.is_some()) {
+            self.find_exterior(team);
+        }
         self.from_cells(false);
     }
 
@@ -675,7 +683,21 @@ impl Simulation {
         let pts = CutPoints { x: &w.cut_x, y: &w.cut_y, solid: w.points.len() };
         let lattice = self.shared_grid.then_some(self.cut_grid_size);
         w.cells.build(&mut w.cut_grid, &mut w.list, pts, &p.h, lattice, self.geometry.is_axisymmetric());
-        if self.mhd.as_ref().is_some_and(|m| m.current.is_some() || m.field.is_some()) {
+        lap(&mut self.times.cells, start);
+    }
+
+    /// With a drive, which free faces see the vacuum outside the bodies
+    /// ([`crate::physics::exterior`]), from the whole cloud (of every rank of `team`)
+    /// at the current positions and spacings.
+    fn find_exterior(&mut self, team: &mut dyn crate::team::Team) {
+        if !self.mhd.as_ref().is_some_and(|m| m.current.is_some() || m.field.is_some()) {
+            return;
+        }
+        let start = Instant::now();
+        let (w, p) = (&mut self.work, &self.particles);
+        if team.gather_whole(p, &mut w.whole) {
+            w.exterior.find(&w.whole.x, &w.whole.y, &w.whole.h, &self.domain);
+        } else {
             w.exterior.find(&p.x, &p.y, &p.h, &self.domain);
         }
         lap(&mut self.times.cells, start);
@@ -685,10 +707,10 @@ impl Simulation {
     /// current state (the whole cloud's, of every rank of `team`, where a sum needs it).
     fn evaluate(&mut self, second: bool, t: f64, team: &mut dyn crate::team::Team) {
         if second {
-            self.update_cells();
-        } else {
-            self.from_cells(true);
+            self.build_cells();
         }
+        self.find_exterior(team);
+        self.from_cells(true);
         let start = Instant::now();
         burn(&mut self.particles, &self.materials, t);
         self.update_eos();
@@ -705,10 +727,10 @@ impl Simulation {
             Some(gravity) => {
                 // Self-gravity's sources are the whole cloud: on several ranks, every
                 // rank's own particles.
-                let spread = matches!(gravity, Gravity::SelfGravity { .. }) && team.gravity_sources(p, &mut w.sources);
+                let spread = matches!(gravity, Gravity::SelfGravity { .. }) && team.gather_whole(p, &mut w.whole);
                 if spread {
                     let at = (&p.x[..], &p.y[..]);
-                    w.field.evaluate_at(gravity, &w.sources, at, &mut w.gx, &mut w.gy, &mut w.phi);
+                    w.field.evaluate_at(gravity, &w.whole, at, &mut w.gx, &mut w.gy, &mut w.phi);
                 } else {
                     w.field.evaluate(gravity, &p.x, &p.y, &p.mass, &p.h, &mut w.gx, &mut w.gy, &mut w.phi);
                 }
@@ -871,10 +893,18 @@ impl Simulation {
                 };
                 crate::physics::pair_flux::piston(side, m.surface(t).at(w.rates0.exposed[i]), q).1
             };
-            if let Some((dt, i)) =
-                timestep::drive_limit(ctl.cfl, choice.dt, self.time, &p.h, &p.c, &w.rates0.exposed, speed)
-            {
-                choice = timestep::land(Choice { dt, limit: Limit::Drive, particle: Some(i) }, until);
+            let exposed = &w.rates0.exposed;
+            let local =
+                timestep::drive_limit(ctl.cfl, choice.dt, self.time, &p.h, &p.c, exposed, &p.halo, speed).map_or(
+                    Choice { dt: f64::INFINITY, limit: Limit::Drive, particle: None },
+                    |(dt, i)| Choice { dt, limit: Limit::Drive, particle: Some(i) },
+                );
+            // Each rank's limit is the bisection's step for its own particles; the
+            // least of them is the step for all (the bisection's test holds for every
+            // rank at a step exactly when it holds for the whole cloud).
+            let drive = team.agree_step(local, p);
+            if drive.dt.is_finite() {
+                choice = timestep::land(drive, until);
             }
         }
         self.check_step(choice)?;
@@ -906,9 +936,11 @@ impl Simulation {
         grow_cracks(&mut self.particles, &self.work.saved, &self.materials, dt);
         self.work.spare = std::mem::replace(&mut self.work.saved, predicted);
         if self.mhd.is_some() {
-            // In index order: the same sum at any thread count.
-            let (r0, r1) = (&self.work.rates0.driven, &self.work.rates1.driven);
-            self.driven_energy += dt * r0.iter().zip(r1).map(|(a, b)| 0.5 * (a + b)).sum::<f64>();
+            // In the cloud's order: the same sum at any thread count and any ranks.
+            let w = &mut self.work;
+            w.driven.clear();
+            w.driven.extend(w.rates0.driven.iter().zip(&w.rates1.driven).map(|(a, b)| 0.5 * (a + b)));
+            self.driven_energy += dt * team.cloud_sum(&self.particles, &w.driven);
         }
         regularise(&mut self.particles, &self.work.cells, &self.work.gas);
 
@@ -919,7 +951,7 @@ impl Simulation {
         self.domain.enforce(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
         team.renew_halo(&mut self.particles, self.numerics.search_factor);
         lap(&mut self.times.integrate, start);
-        self.end_of_step_cells();
+        self.end_of_step_cells(team);
         let start = Instant::now();
         self.compress_electrons();
         self.diffuse_field(dt, self.time + dt)?;

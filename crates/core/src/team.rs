@@ -10,7 +10,6 @@
 //! `reorder_every`, the Morton curve are laid over the whole cloud's box and spacings
 //! ([`Team::bounds`], [`Team::sum`]). A run on one machine is [`Alone`].
 
-use crate::gravity::Sources;
 use crate::particles::Particles;
 use crate::timestep::Choice;
 
@@ -32,17 +31,34 @@ pub trait Team {
     /// that the cells the step ends with serve the next step too.
     fn renew_halo(&mut self, _particles: &mut Particles, _search_factor: f64) {}
 
-    /// Self-gravity's sources: every rank's own particles, gathered into `sources` in
-    /// the cloud's order; false where `particles` are the whole cloud (one machine),
-    /// their own sources.
-    fn gravity_sources(&mut self, _particles: &Particles, _sources: &mut Sources) -> bool {
+    /// Every rank's own particles, gathered into `whole` in the cloud's order, for a
+    /// sum over the whole cloud (self-gravity, the drive's exterior); false where
+    /// `particles` are the whole cloud (one machine).
+    fn gather_whole(&mut self, _particles: &Particles, _whole: &mut Whole) -> bool {
         false
+    }
+
+    /// `Σ values[i]` over the particles this rank owns, summed over every rank in the
+    /// cloud's order, as one machine sums them in its index order.
+    fn cloud_sum(&mut self, _particles: &Particles, values: &[f64]) -> f64 {
+        values.iter().sum()
     }
 
     /// Whether `flag` holds on any rank.
     fn any_rank(&mut self, flag: bool) -> bool {
         flag
     }
+}
+
+/// The whole cloud where it is spread over the ranks of a distributed run: every rank's
+/// own particles' places `(x, y)` (m), masses (kg) and spacings (m), in the cloud's
+/// order.
+#[derive(Clone, Debug, Default)]
+pub struct Whole {
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub mass: Vec<f64>,
+    pub h: Vec<f64>,
 }
 
 /// A run on one machine: its own choice is everyone's.

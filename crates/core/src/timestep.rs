@@ -65,7 +65,9 @@ pub struct Choice {
 /// The drive limit (module comment): the largest `Δt ≤ dt` for which every particle
 /// exposed to the drive (`exposed[i]` its face's radius, +∞ for none) has
 /// `Δt ≤ cfl h_i/(c_i + Δ_i(t + Δt))`, with `piston_speed(i, t)` its piston's speed
-/// at time t. `None` where no particle is exposed or `dt` already satisfies it.
+/// at time t. `None` where no particle is exposed or `dt` already satisfies it. A
+/// distributed run's halo (`halo[i]`) is left to its own ranks.
+#[allow(clippy::too_many_arguments)]
 pub fn drive_limit(
     cfl: f64,
     dt: f64,
@@ -73,12 +75,13 @@ pub fn drive_limit(
     h: &[f64],
     c: &[f64],
     exposed: &[f64],
+    halo: &[bool],
     piston_speed: impl Fn(usize, f64) -> f64 + Sync,
 ) -> Option<(f64, usize)> {
     let tightest = |step: f64| {
         (0..h.len())
             .into_par_iter()
-            .filter(|&i| exposed[i].is_finite())
+            .filter(|&i| exposed[i].is_finite() && !halo[i])
             .map(|i| (cfl * h[i] / (c[i] + piston_speed(i, t + step)), i))
             .reduce(|| (f64::INFINITY, usize::MAX), |a, b| if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) { b } else { a })
     };
