@@ -894,11 +894,10 @@ impl Simulation {
                 crate::physics::pair_flux::piston(side, m.surface(t).at(w.rates0.exposed[i]), q).1
             };
             let exposed = &w.rates0.exposed;
-            let local =
-                timestep::drive_limit(ctl.cfl, choice.dt, self.time, &p.h, &p.c, exposed, &p.halo, speed).map_or(
-                    Choice { dt: f64::INFINITY, limit: Limit::Drive, particle: None },
-                    |(dt, i)| Choice { dt, limit: Limit::Drive, particle: Some(i) },
-                );
+            let local = timestep::drive_limit(&ctl, choice.dt, self.time, &p.h, &p.c, exposed, &p.halo, speed).map_or(
+                Choice { dt: f64::INFINITY, limit: Limit::Drive, particle: None },
+                |(dt, i)| Choice { dt, limit: Limit::Drive, particle: Some(i) },
+            );
             // Each rank's limit is the bisection's step for its own particles; the
             // least of them is the step for all (the bisection's test holds for every
             // rank at a step exactly when it holds for the whole cloud).

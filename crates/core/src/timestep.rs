@@ -15,10 +15,14 @@
 //!   converging on the axis (a shaped charge's liner, a pinch) reaches it, and a limit
 //!   on the distance alone would halve the step without end; such a particle may step
 //!   across by at most h_i/20 and is mirrored back (`Domain::enforce`);
-//! - drive: `Δt ≤ C h_i / (c_i + Δ_i)` at the particles a magnetic drive presses on,
-//!   `Δ_i` the speed of its piston ([`crate::physics::pair_flux::piston`]) at the end of
-//!   the step, `t + Δt` (the largest such Δt, by bisection): a current rising from
-//!   zero would otherwise find a step chosen where it had not started;
+//! - drive: `Δt ≤ min(C h_i / (c_i + Δ_i), f_V h_i / Δ_i)` at the particles a
+//!   magnetic drive presses on, `Δ_i` the speed of its piston
+//!   ([`crate::physics::pair_flux::piston`]) at the end of the step, `t + Δt` (the
+//!   largest such Δt, by bisection): the Courant and volume limits the driven particle
+//!   will meet, its compression rate `Δ_i/h_i` ahead of it. A current rising from zero
+//!   would otherwise find a step chosen where it had not started, and a particle still
+//!   at rest has no volume rate to limit its step by (a pinch's surface at 50 particles
+//!   across R0 was crushed to a negative energy in its second step, with C alone);
 //! - growth: `Δt ≤ g Δt_prev`, so that the step rises smoothly after a collapse;
 //! - the next stop (an output time or the end time), which the step lands on exactly.
 //! Strength, magnetic and diffusion limits join this list with their physics.
@@ -64,12 +68,13 @@ pub struct Choice {
 
 /// The drive limit (module comment): the largest `Δt ≤ dt` for which every particle
 /// exposed to the drive (`exposed[i]` its face's radius, +∞ for none) has
-/// `Δt ≤ cfl h_i/(c_i + Δ_i(t + Δt))`, with `piston_speed(i, t)` its piston's speed
-/// at time t. `None` where no particle is exposed or `dt` already satisfies it. A
-/// distributed run's halo (`halo[i]`) is left to its own ranks.
+/// `Δt ≤ min(C h_i/(c_i + Δ_i), f_V h_i/Δ_i)` at `Δ_i = Δ_i(t + Δt)`, with
+/// `piston_speed(i, t)` its piston's speed at time t (`C` and `f_V` from `ctl`). `None`
+/// where no particle is exposed or `dt` already satisfies it. A distributed run's halo
+/// (`halo[i]`) is left to its own ranks.
 #[allow(clippy::too_many_arguments)]
 pub fn drive_limit(
-    cfl: f64,
+    ctl: &Controls,
     dt: f64,
     t: f64,
     h: &[f64],
@@ -82,7 +87,10 @@ pub fn drive_limit(
         (0..h.len())
             .into_par_iter()
             .filter(|&i| exposed[i].is_finite() && !halo[i])
-            .map(|i| (cfl * h[i] / (c[i] + piston_speed(i, t + step)), i))
+            .map(|i| {
+                let speed = piston_speed(i, t + step);
+                ((ctl.cfl * h[i] / (c[i] + speed)).min(ctl.max_volume_change * h[i] / speed), i)
+            })
             .reduce(|| (f64::INFINITY, usize::MAX), |a, b| if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) { b } else { a })
     };
     let (limit, i) = tightest(dt);
@@ -206,6 +214,31 @@ pub fn land(mut choice: Choice, until: f64) -> Choice {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_drive_limit_anticipates_the_courant_and_volume_limits_of_its_piston() {
+        // Two exposed particles (one in the halo, left out) and one sheltered; the
+        // piston's speed rises as t (m/s per s).
+        let ctl = Controls { cfl: 0.3, max_volume_change: 0.1, growth: 1.1 };
+        let (h, c) = ([1e-3, 1e-3, 1e-3], [100.0, 100.0, 100.0]);
+        let exposed = [1.0, 1.0, f64::INFINITY];
+        let halo = [false, true, false];
+        let rate = 1e9;
+        let step = |dt| drive_limit(&ctl, dt, 0.0, &h, &c, &exposed, &halo, |_, t| rate * t);
+        // Where Δ ≫ c the volume limit binds: Δt = f_V h/(rate Δt), Δt = √(f_V h/rate)
+        // (to the bisection's 2⁻⁴⁰ of the step it starts from).
+        let (dt, who) = step(1e-6).expect("a limit");
+        let exact = (0.1 * 1e-3 / rate).sqrt();
+        assert!((dt / exact - 1.0).abs() < 1e-9, "{dt:e} against {exact:e}");
+        assert_eq!(who, 0);
+        // A slow piston: the Courant limit C h/(c + Δ) binds, Δt (c + rate Δt) = C h.
+        let slow = 1e4;
+        let (dt, _) = drive_limit(&ctl, 1e-5, 0.0, &h, &c, &exposed, &halo, |_, t| slow * t).expect("a limit");
+        let courant = (-100.0 + (100.0f64.powi(2) + 4.0 * slow * 0.3e-3).sqrt()) / (2.0 * slow);
+        assert!((dt / courant - 1.0).abs() < 1e-9, "{dt:e} against {courant:e}");
+        // A step already within the limit is left alone.
+        assert_eq!(step(0.5 * exact), None);
+    }
 
     #[test]
     fn reports_the_limit_and_the_particle() {

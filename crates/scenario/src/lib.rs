@@ -280,7 +280,17 @@ impl Output {
             Schedule::Times(t) => t.clone(),
             Schedule::Every(dt) => {
                 let n = (end_time / dt + 1e-9).floor() as usize;
-                (1..=n).map(|k| (k as f64 * dt).min(end_time)).collect()
+                // The last multiple may fall an ulp short of the end (13 × 5e-8 <
+                // 6.5e-7): it is the end, not a stop a sliver of a step before it.
+                let at = |k: usize| {
+                    let t = k as f64 * dt;
+                    if (end_time - t).abs() <= 1e-9 * dt {
+                        end_time
+                    } else {
+                        t.min(end_time)
+                    }
+                };
+                (1..=n).map(at).collect()
             }
         }
     }

@@ -215,6 +215,12 @@ split_ratio = 0.0
 "#;
     let s = Scenario::parse(&scenario("planar", "", &body(UNIT_SQUARE, SQUARE_01, STILL), output), "t.toml").unwrap();
     assert_eq!(s.output.output_times(1.0), vec![0.25, 0.5, 0.75, 1.0]);
+    // The last multiple an ulp short of the end is the end (13 × 5e-8 < 6.5e-7), not a
+    // stop a sliver before it.
+    let mut every = s.output.clone();
+    every.schedule = hefp_scenario::Schedule::Every(5e-8);
+    let times = every.output_times(6.5e-7);
+    assert_eq!((times.len(), times.last().copied()), (13, Some(6.5e-7)));
     assert_eq!(s.output.fields, vec!["rho", "speed"]);
     assert_eq!(s.output.pictures[0].range, Some((0.01, 10.0)));
     assert_eq!(s.output.pictures[0].colormap, "inferno");
