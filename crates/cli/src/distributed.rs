@@ -65,9 +65,18 @@
 //! cloud's order ([`Team::cloud_sum`], rank after rank as the totals are). The pinch's
 //! radii are taken from the gathered cloud every step.
 //!
+//! **Periodic sides.** Each rank builds the periodic images of its own particles and
+//! halo, as of mirrors; its halo takes in the particles near its own across the
+//! periodic sides (a particle is sent where it, or it translated by ± a period, lies in
+//! the squares about the receiver's own).
+//!
 //! **Not distributed yet** (refused with a message before the run starts): non-ideal
 //! MHD (its implicit solves: resistivity, conduction, radiation, the ions' viscosity;
-//! and the terms that go with them) and periodic sides.
+//! and the terms that go with them: two temperatures, ionisation, the Hall and
+//! thermoelectric terms' substeps). What it needs: a conjugate gradient whose search
+//! direction is exchanged with the halo's owners every iteration and whose dot
+//! products are summed in the cloud's order (or exactly), and the substeps' fields
+//! exchanged each substep.
 
 use crate::run::{Crew, Tally};
 use anyhow::{bail, Result};
@@ -119,6 +128,9 @@ pub struct Ranks {
     halo_count: usize,
     /// The first id handed out since the ranks' ranges were last drawn.
     born_from: u64,
+    /// The translations a particle is seen through by the periodic sides (none, and
+    /// ± each period): a rank's halo takes the particles near its own across them.
+    translations: Vec<[f64; 2]>,
 }
 
 /// Why a scenario cannot run on several ranks yet, if it cannot.
@@ -135,8 +147,6 @@ fn unsupported(sim: &Simulation) -> Option<&'static str> {
     };
     if sim.mhd.as_ref().is_some_and(|m| !ideal(m)) {
         Some("non-ideal MHD (resistivity, conduction, radiation, two temperatures, ionisation, the Hall and thermoelectric terms, the ions' viscosity) is not distributed yet: run it on one machine (without mpirun); ideal MHD is")
-    } else if sim.domain.sides.contains(&SideKind::Periodic) {
-        Some("periodic sides are not distributed yet: run it on one machine (without mpirun)")
     } else {
         None
     }
@@ -176,6 +186,7 @@ impl Ranks {
             halo_fresh: false,
             halo_count: 0,
             born_from: 0,
+            translations: vec![[0.0, 0.0]],
         }
     }
 
@@ -326,7 +337,11 @@ impl Ranks {
                 }
             }
             for i in 0..p.len() {
-                if near.contains(&square(i)) {
+                let seen = |t: &[f64; 2]| {
+                    let (x, y) = (p.x[i] + t[0], p.y[i] + t[1]);
+                    near.contains(&((x / side).floor() as i64, (y / side).floor() as i64))
+                };
+                if self.translations.iter().any(seen) {
                     p.pack(i, &mut out[r]);
                 }
             }
@@ -556,6 +571,17 @@ impl Crew for Ranks {
     fn share(&mut self, sim: &mut Simulation) -> Result<()> {
         self.check(sim)?;
         sim.shared_grid = true;
+        let d = &sim.domain;
+        for axis in 0..2 {
+            if d.sides[2 * axis] == SideKind::Periodic {
+                let mut shift = [0.0; 2];
+                shift[axis] = d.max[axis] - d.min[axis];
+                let plus = self.translations.iter().map(|t| [t[0] + shift[0], t[1] + shift[1]]);
+                let minus = self.translations.iter().map(|t| [t[0] - shift[0], t[1] - shift[1]]);
+                let both: Vec<[f64; 2]> = plus.chain(minus).collect();
+                self.translations.extend(both);
+            }
+        }
         // Every rank built (or read) the whole cloud: each keeps a run of it in the
         // cloud's order, until the first cut.
         let n = sim.particles.len();

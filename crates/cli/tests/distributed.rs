@@ -3,7 +3,8 @@
 //! with strength (a Taylor anvil, RZ), a detonation under uniform gravity (programmed
 //! burn and JWL products driving a copper disc, RZ), a gas cloud expanding into vacuum whose particles
 //! split, a body striking the Earth under its self-gravity (Legendre order 16, RZ) and
-//! a Z-pinch in ideal MHD driven by its current (RZ); a checkpoint written by 2 ranks restarts on 3
+//! a Z-pinch in ideal MHD driven by its current (RZ), and a blast in a box periodic
+//! both ways; a checkpoint written by 2 ranks restarts on 3
 //! to the bits of the uninterrupted run on 1; each rank writes its piece of every
 //! output and the leader the `.pvtp` that joins them.
 #![cfg(feature = "mpi")]
@@ -111,7 +112,19 @@ fn two_and_three_ranks_give_the_bits_of_one() {
         .replace("end_time = 6.5e-7", "end_time = 3.0e-7")
         .replace("spacing = 2.5e-4 ", "spacing = 5.0e-4 ")
         + "[output]\nevery = 5.0e-8\nfields = [\"rho\"]\ncheckpoint_every = 3.0e-7\n";
+    // Periodic both ways: the blast, put at a corner, runs across all four sides, and
+    // the halo takes in the particles near a rank's own across them.
+    let periodic = hefp::verification::sedov_text(false, 40, false)
+        .expect("sedov")
+        .replace("end_time = 1.0", "end_time = 0.2")
+        .replace("name = \"sedov\"", "name = \"periodic_blast\"")
+        .replace("xmin = \"wall\"", "xmin = \"periodic\"")
+        .replace("xmax = \"wall\"", "xmax = \"periodic\"")
+        .replace("ymin = \"wall\"", "ymin = \"periodic\"")
+        .replace("ymax = \"wall\"", "ymax = \"periodic\"")
+        + &output(0.2);
     for (name, text) in [
+        ("periodic_blast", periodic),
         ("pinch_ideal", pinch),
         ("sedov", sedov),
         ("taylor_anvil", taylor),
