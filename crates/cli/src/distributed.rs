@@ -731,6 +731,15 @@ impl Crew for Ranks {
         Some(whole)
     }
 
+    fn agree(&mut self, result: Result<()>) -> Result<()> {
+        let mine = result.as_ref().err().map(|e| format!("{e:#}"));
+        match (result, self.first_error(mine)) {
+            (Err(e), _) => Err(e),
+            (Ok(()), Some(elsewhere)) => bail!("{elsewhere}"),
+            (Ok(()), None) => Ok(()),
+        }
+    }
+
     fn any(&mut self, flag: bool) -> bool {
         let mut out = false;
         self.world.all_reduce_into(&flag, &mut out, SystemOperation::logical_or());

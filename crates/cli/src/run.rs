@@ -81,6 +81,12 @@ pub trait Crew {
     fn cloud(&mut self, _sim: &Simulation) -> Option<Whole> {
         None
     }
+    /// `result` where every rank's is `Ok`, the first failing rank's error on every
+    /// rank otherwise (collective): a rank that cannot write its files stops them all,
+    /// rather than leaving them waiting for it.
+    fn agree(&mut self, result: Result<()>) -> Result<()> {
+        result
+    }
     /// Whether `flag` holds on any rank.
     fn any(&mut self, flag: bool) -> bool;
     /// Whether this rank writes the run's own files (diagnostics, pictures, manifest,
@@ -276,7 +282,8 @@ impl Writer<'_> {
             return Ok(());
         };
         self.series.push((sim.time, format!("output/{name}")));
-        vtk::write_pvd(&self.dir.join("output.pvd"), &self.series)?;
+        let series = self.dir.join("output.pvd");
+        vtk::write_pvd(&series, &self.series).with_context(|| format!("writing {}", series.display()))?;
         let d = Derived::of(sim);
         let all = frames::frame(sim, &d, &[]);
         for pic in &self.plan.pictures {
@@ -431,15 +438,19 @@ pub fn run_with(
         Some(initial) => initial,
         None => {
             let tally = crew.tally(&sim);
-            if let Some(whole) = crew.whole(&sim) {
-                atomic::write(&dir.join("scenario.toml"), plan.scenario_text.as_bytes())?;
-                w.record(&sim, &tally, None);
-                // The track records its first row as it starts.
-                w.radius = RadiusTrack::of(&whole);
-                w.output(&sim, Some(&whole), crew.piece())?;
+            let written = if let Some(whole) = crew.whole(&sim) {
+                atomic::write(&dir.join("scenario.toml"), plan.scenario_text.as_bytes()).map_err(Into::into).and_then(
+                    |()| {
+                        w.record(&sim, &tally, None);
+                        // The track records its first row as it starts.
+                        w.radius = RadiusTrack::of(&whole);
+                        w.output(&sim, Some(&whole), crew.piece())
+                    },
+                )
             } else {
-                w.output(&sim, None, crew.piece())?;
-            }
+                w.output(&sim, None, crew.piece())
+            };
+            crew.agree(written)?;
             tally.totals
         }
     };
@@ -488,13 +499,13 @@ pub fn run_with(
         if sim.time >= stop {
             crew.own_only(&mut sim);
             let whole = crew.whole(&sim);
-            w.output(&sim, whole.as_deref(), crew.piece())?;
+            crew.agree(w.output(&sim, whole.as_deref(), crew.piece()))?;
             next += 1;
         }
         let due = next_checkpoint.is_some_and(|t| sim.time >= t);
         let interrupted = crew.any(STOP.load(Ordering::SeqCst));
         if due || interrupted {
-            if let Some(whole) = crew.whole(&sim) {
+            let written = crew.whole(&sim).map_or(Ok(()), |whole| {
                 let state = RunState {
                     sim: whole.checkpoint(),
                     series: w.series.clone(),
@@ -504,8 +515,9 @@ pub fn run_with(
                     initial,
                     radius: w.radius.clone(),
                 };
-                write_checkpoint(dir, &state)?;
-            }
+                write_checkpoint(dir, &state)
+            });
+            crew.agree(written)?;
             if let (Some(t), Some(dt)) = (next_checkpoint.as_mut(), plan.checkpoint_every) {
                 while *t <= sim.time {
                     *t += dt;

@@ -194,6 +194,35 @@ fn a_checkpoint_of_two_ranks_restarts_on_three_to_the_bits_of_one() {
     assert_same(&a, &b, "restarted on 3 ranks");
 }
 
+#[test]
+fn a_rank_that_cannot_write_stops_every_rank_with_its_message() {
+    let parent = tempfile::tempdir().expect("tempdir");
+    let text = |end: f64| {
+        DETONATION.replace("end_time = 3e-6", &format!("end_time = {end:e}"))
+            + "[output]\ntimes = [0.5e-6]\nfields = [\"p\"]\ncheckpoint_every = 0.5e-6\n"
+    };
+    let dirs = runs(parent.path(), "detonation", &text(0.5e-6), &[]);
+    let dir = &dirs[0];
+    // Extended to 1 µs, whose output the restart writes.
+    std::fs::write(dir.join("scenario.toml"), text(1e-6)).expect("scenario");
+    // The series file the leader rewrites at every output is a folder now.
+    std::fs::remove_file(dir.join("output.pvd")).expect("series");
+    std::fs::create_dir(dir.join("output.pvd")).expect("folder");
+    let out = Command::new("mpirun")
+        .args(["-n", "2", "--oversubscribe", env!("CARGO_BIN_EXE_hefp"), "run", "--quiet", "--restart"])
+        .arg(dir)
+        .env("RAYON_NUM_THREADS", "1")
+        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+        .output()
+        .expect("mpirun and hefp start");
+    let said = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "the run went on: {said}");
+    // The run stops, every rank with the leader's message (mpirun may cut the others'
+    // short once one has stopped).
+    assert!(said.contains("writing") && said.contains("output.pvd"), "{said}");
+}
+
 /// A TNT charge 20 mm across and 20 mm long, lit on the axis at its foot, drives a
 /// copper disc 3 mm thick (RZ).
 const DETONATION: &str = r#"
