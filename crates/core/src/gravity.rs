@@ -57,6 +57,9 @@ pub struct Field {
     by_end: Vec<Ring>,
     /// The points the field is wanted at, where they are not the rings, by radius.
     at: Vec<Ring>,
+    /// Each ring's `density × P_l(μ)`, l = 0 … L, by its index (the sweep's
+    /// coefficients, computed once in parallel rather than at each of its edges).
+    moments: Vec<f64>,
 }
 
 /// What the sweep reads of a ring, carried with it in sorted order (no scattered reads).
@@ -251,6 +254,12 @@ impl Field {
         self.by_start.extend(self.by_radius.iter().map(|q| Ring { key: (q.key - half(q)).max(0.0), ..*q }));
         self.by_end.clear();
         self.by_end.extend(self.by_radius.iter().map(|q| Ring { key: q.key + half(q), ..*q }));
+        // The rings are in index order until sorted.
+        self.moments.resize(n * l1, 0.0);
+        self.moments.par_chunks_mut(l1).zip(&self.by_radius).for_each(|(c, q)| {
+            legendre(q.mu, c);
+            c.iter_mut().for_each(|c| *c *= q.density);
+        });
         // A total order (ties by index), so the parallel sort gives the same sequence
         // at any thread count.
         for list in [&mut self.by_radius, &mut self.by_start, &mut self.by_end, &mut self.at] {
@@ -262,22 +271,28 @@ impl Field {
         let mut sums = vec![[0.0f64; 6]; l1];
         // Σ c F(edge) over every edge with F finite (a shell starting at the centre has
         // F(0) = −∞ for l ≥ 1, and lies below every ring's radius).
-        let mut totals = vec![[0.0f64; 2]; l1];
-        let (mut p, mut up, mut anti) = (vec![0.0; l1], vec![0.0; l1], vec![0.0; l1]);
-        for (slot, list) in [&self.by_start, &self.by_end].into_iter().enumerate() {
+        let moments = &self.moments;
+        let coefficients = |q: &Ring| {
+            let k = q.index as usize * l1;
+            &moments[k..k + l1]
+        };
+        // Each list's sum on its own thread: the same sums, in the same order.
+        let total = |list: &[Ring]| {
+            let (mut sum, mut up, mut anti) = (vec![0.0f64; l1], vec![0.0; l1], vec![0.0; l1]);
             for q in list.iter().filter(|q| q.key > 0.0) {
-                legendre(q.mu, &mut p);
                 powers(q.key, &mut up, &mut anti);
-                for l in 0..l1 {
-                    totals[l][slot] += q.density * p[l] * anti[l];
+                for (l, c) in coefficients(q).iter().enumerate() {
+                    sum[l] += c * anti[l];
                 }
             }
-        }
-        let mut add = |p: &mut [f64], q: &Ring, slot: usize, sums: &mut [[f64; 6]]| {
-            legendre(q.mu, p);
-            powers(q.key, &mut up, &mut anti);
-            for l in 0..l1 {
-                let c = q.density * p[l];
+            sum
+        };
+        let (starts, ends) = rayon::join(|| total(&self.by_start), || total(&self.by_end));
+        let totals: Vec<[f64; 2]> = (0..l1).map(|l| [starts[l], ends[l]]).collect();
+        let (mut p, mut up, mut anti) = (vec![0.0; l1], vec![0.0; l1], vec![0.0; l1]);
+        let add = |up: &mut [f64], anti: &mut [f64], q: &Ring, slot: usize, sums: &mut [[f64; 6]]| {
+            powers(q.key, up, anti);
+            for (l, &c) in coefficients(q).iter().enumerate() {
                 sums[l][3 * slot] += c;
                 sums[l][3 * slot + 1] += c * up[l];
                 if q.key > 0.0 {
@@ -292,11 +307,11 @@ impl Field {
         for ring in at.iter() {
             let (r, i) = (ring.key, ring.index as usize);
             while ks < n && self.by_start[ks].key < r {
-                add(&mut p, &self.by_start[ks], 0, &mut sums);
+                add(&mut up, &mut anti, &self.by_start[ks], 0, &mut sums);
                 ks += 1;
             }
             while ke < n && self.by_end[ke].key < r {
-                add(&mut p, &self.by_end[ke], 1, &mut sums);
+                add(&mut up, &mut anti, &self.by_end[ke], 1, &mut sums);
                 ke += 1;
             }
             if r <= 0.0 {
