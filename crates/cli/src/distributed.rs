@@ -17,7 +17,9 @@
 //! would for the whole cloud (measured: two squares suffice for Sedov's blast and the
 //! detonation of the tests, three for the Taylor anvil too; four are taken). The halo is received afresh once a step, after the
 //! corrector and before the cells the step ends with, which then serve the next step
-//! as well: one exchange and two cell builds a step, as on one machine.
+//! as well: one exchange and two cell builds a step, as on one machine. A rank tells
+//! its occupied squares only to the ranks whose boxes come within the halo's depth of
+//! its own (the boxes are all-gathered, four numbers a rank).
 //!
 //! **Same bits.** The particles are always in the cloud's order `(order, id)`
 //! ([`hefp_core::Particles::order`]); a rank's share and halo, sorted the same way, keep
@@ -226,8 +228,9 @@ impl Ranks {
         (all, counts.iter().map(|&c| c as usize).collect())
     }
 
-    /// Sends `out[r]` to rank r; what every rank sent here, in rank order.
-    fn all_to_all(&mut self, out: &[Vec<u64>]) -> Vec<u64> {
+    /// Sends `out[r]` to rank r; what every rank sent here, in rank order, and how
+    /// many words each sent.
+    fn all_to_all(&mut self, out: &[Vec<u64>]) -> (Vec<u64>, Vec<usize>) {
         self.words_sent += out.iter().map(|v| v.len() as u64).sum::<u64>();
         let send_counts: Vec<Count> = out.iter().map(|v| v.len() as Count).collect();
         let mut recv_counts = vec![0 as Count; self.size];
@@ -238,7 +241,7 @@ impl Ranks {
         let send = Partition::new(&flat[..], &send_counts[..], &sd[..]);
         let mut recv = PartitionMut::new(&mut back[..], &recv_counts[..], &rd[..]);
         self.world.all_to_all_varcount_into(&send, &mut recv);
-        back
+        (back, recv_counts.iter().map(|&c| c as usize).collect())
     }
 
     fn max(&self, v: f64) -> f64 {
@@ -294,7 +297,7 @@ impl Ranks {
                 r != self.rank
             })
             .collect();
-        let back = self.all_to_all(&out);
+        let (back, _) = self.all_to_all(&out);
         let p = &mut sim.particles;
         p.retain(&leave);
         for words in back.chunks_exact(Particles::PACKED_WORDS) {
@@ -318,13 +321,34 @@ impl Ranks {
         mine.sort_unstable();
         mine.dedup();
         let words: Vec<u64> = mine.iter().flat_map(|&(a, b)| [a as u64, b as u64]).collect();
-        let (all, counts) = self.all_gather(&words);
+        // Only the ranks whose particles may lie near this rank's (or it near theirs)
+        // learn its squares: every rank's box, grown by the halo's depth and a square,
+        // against this one's, through every periodic translation (symmetric, as the
+        // translations come in ± pairs).
+        let bounds = hefp_core::order::bounds(&p.x, &p.y, |_| true);
+        let (boxes, _) = self.all_gather(&bounds);
+        let grow = (HALO_LAYERS + 1) as f64 * side;
+        let neighbours: Vec<bool> = (0..self.size)
+            .map(|r| {
+                let b = &boxes[4 * r..4 * r + 4];
+                r != self.rank
+                    && self.translations.iter().any(|t| {
+                        bounds[0] + t[0] <= b[2] + grow
+                            && bounds[2] + t[0] >= b[0] - grow
+                            && bounds[1] + t[1] <= b[3] + grow
+                            && bounds[3] + t[1] >= b[1] - grow
+                    })
+            })
+            .collect();
+        let squares_out: Vec<Vec<u64>> =
+            neighbours.iter().map(|&n| if n { words.clone() } else { Vec::new() }).collect();
+        let (all, counts) = self.all_to_all(&squares_out);
         let mut out = vec![Vec::new(); self.size];
         let mut start = 0;
         for (r, &c) in counts.iter().enumerate() {
             let theirs = &all[start..start + c];
             start += c;
-            if r == self.rank {
+            if c == 0 {
                 continue;
             }
             let mut near: HashSet<(i64, i64)> = HashSet::new();
@@ -346,7 +370,7 @@ impl Ranks {
                 }
             }
         }
-        let back = self.all_to_all(&out);
+        let (back, _) = self.all_to_all(&out);
         for words in back.chunks_exact(Particles::PACKED_WORDS) {
             p.push_packed(words, true);
         }
