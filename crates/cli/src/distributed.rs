@@ -27,8 +27,9 @@
 //! particle's neighbours and faces goes as for the whole cloud. The cells are cut from
 //! a grid on a lattice every rank shares ([`Simulation::shared_grid`]), sized from the
 //! whole cloud's spacings every 20 steps. The step's length is the least of every
-//! rank's choice ([`hefp_core::team::Team`]); the totals are summed rank after rank,
-//! each continuing the sum where the previous left it, in the cloud's order. So any
+//! rank's choice ([`hefp_core::team::Team`]); the totals are exact sums
+//! ([`hefp_core::exact_sum`]) that the ranks add limb by limb in one all-reduce, the
+//! same bits whatever each rank holds. So any
 //! number of ranks, one (`mpirun -n 1`) included, gives the same bits, diagnostics
 //! and all. A build without MPI lays the cells' grid over its own points instead: its
 //! cells agree with these to round-off, not to the bit, and a run's round-off grows
@@ -64,7 +65,7 @@
 //! the drive's step limit (each rank bisects for its own particles, and the least step
 //! is everyone's: the bisection's test holds for the whole cloud at a step exactly
 //! when it holds for every rank); and the energy the drive delivers, summed in the
-//! cloud's order ([`Team::cloud_sum`], rank after rank as the totals are). The pinch's
+//! whole cloud, exactly ([`Team::cloud_sum`], as the totals are). The pinch's
 //! radii are taken from the gathered cloud every step.
 //!
 //! **Periodic sides.** Each rank builds the periodic images of its own particles and
@@ -77,13 +78,14 @@
 //! and the terms that go with them: two temperatures, ionisation, the Hall and
 //! thermoelectric terms' substeps). What it needs: a conjugate gradient whose search
 //! direction is exchanged with the halo's owners every iteration and whose dot
-//! products are summed in the cloud's order (or exactly), and the substeps' fields
+//! products are exact sums, and the substeps' fields
 //! exchanged each substep.
 
 use crate::run::{Crew, Tally};
 use anyhow::{bail, Result};
 use hefp_core::boundary::SideKind;
-use hefp_core::diagnostics::Totals;
+use hefp_core::diagnostics::ParticleSums;
+use hefp_core::exact_sum::ExactSum;
 use hefp_core::gravity::{self, Gravity};
 use hefp_core::team::{Team, Whole};
 use hefp_core::timestep::{Choice, Limit};
@@ -128,8 +130,6 @@ pub struct Ranks {
     /// they were when it came (a merge after it leaves it stale).
     halo_fresh: bool,
     halo_count: usize,
-    /// The first id handed out since the ranks' ranges were last drawn.
-    born_from: u64,
     /// The translations a particle is seen through by the periodic sides (none, and
     /// ± each period): a rank's halo takes the particles near its own across them.
     translations: Vec<[f64; 2]>,
@@ -187,7 +187,6 @@ impl Ranks {
             words_sent: 0,
             halo_fresh: false,
             halo_count: 0,
-            born_from: 0,
             translations: vec![[0.0, 0.0]],
         }
     }
@@ -304,7 +303,6 @@ impl Ranks {
             p.push_packed(words, false);
         }
         sort(p);
-        self.born_from = p.next_id;
         let counts = self.all_gather(&[p.len() as u64]).0;
         self.balance =
             (counts.iter().copied().max().unwrap_or(0), counts.iter().sum::<u64>() as f64 / self.size as f64);
@@ -546,28 +544,19 @@ impl Team for Ranks {
 
     fn cloud_sum(&mut self, p: &Particles, values: &[f64]) -> f64 {
         let start = Instant::now();
-        // Rank after rank over the ranges, then those born since the ranges were drawn
-        // (as in `tally`).
-        let mut sum = 0.0f64;
-        if self.rank > 0 {
-            self.world.process_at_rank(self.rank as i32 - 1).receive_into(&mut sum);
-        }
-        let born = self.born_from;
-        sum = (0..p.len()).filter(|&i| !p.halo[i] && p.id[i] < born).fold(sum, |s, i| s + values[i]);
-        if self.rank + 1 < self.size {
-            self.world.process_at_rank(self.rank as i32 + 1).send(&sum);
-        }
-        self.world.process_at_rank(self.size as i32 - 1).broadcast_into(&mut sum);
-        let since: Vec<u64> = (0..p.len())
-            .filter(|&i| !p.halo[i] && p.id[i] >= born)
-            .flat_map(|i| [p.order[i], p.id[i], values[i].to_bits()])
-            .collect();
-        let (all, _) = self.all_gather(&since);
-        let mut since: Vec<&[u64]> = all.chunks_exact(3).collect();
-        since.sort_unstable_by_key(|w| (w[0], w[1]));
-        sum = since.iter().fold(sum, |s, w| s + f64::from_bits(w[2]));
+        let mut sum = ExactSum::default();
+        (0..p.len()).filter(|&i| !p.halo[i]).for_each(|i| sum.add(values[i]));
+        let mut mine = sum.limbs().to_vec();
+        mine.push(!sum.is_finite() as i64);
+        let mut all = vec![0i64; mine.len()];
+        self.world.all_reduce_into(&mine[..], &mut all[..], SystemOperation::sum());
         self.waited += start.elapsed().as_secs_f64();
-        sum
+        match all.split_last() {
+            Some((&specials, limbs)) if specials == 0 => {
+                ExactSum::from_limbs(limbs.try_into().expect("a sum's limbs")).value()
+            }
+            _ => f64::NAN,
+        }
     }
 
     fn any_rank(&mut self, flag: bool) -> bool {
@@ -612,7 +601,6 @@ impl Crew for Ranks {
         let (lo, hi) = (n * self.rank / self.size, n * (self.rank + 1) / self.size);
         let leave: Vec<bool> = (0..n).map(|i| i < lo || i >= hi).collect();
         sim.particles.retain(&leave);
-        self.born_from = sim.particles.next_id;
         Ok(())
     }
 
@@ -651,53 +639,15 @@ impl Crew for Ranks {
     }
 
     fn tally(&mut self, sim: &Simulation) -> Tally {
-        // The totals rank after rank: each continues the sum where the one before it
-        // stopped, as one machine sums the cloud in its order.
-        // With uniform gravity, its energy g Σ m y: the sum goes with the others.
-        let unpack = |w: &[f64; 8]| Totals {
-            mass: w[0],
-            momentum_x: w[1],
-            momentum_y: w[2],
-            kinetic: w[3],
-            internal: w[4],
-            radiation: w[5],
-            magnetic: w[6],
-            ..Totals::default()
-        };
-        let moment = |sum: f64, q: &Particles, counted: &dyn Fn(usize) -> bool| {
-            (0..q.len()).filter(|&i| counted(i)).fold(sum, |s, i| s + q.mass[i] * q.y[i])
-        };
-        let mut words = [0.0f64; 8];
-        if self.rank > 0 {
-            self.world.process_at_rank(self.rank as i32 - 1).receive_into(&mut words[..]);
-        }
-        // Rank after rank, the particles of the ranks' ranges of the cloud's order (the
-        // ranges follow one another); then those born since the ranges were drawn,
-        // from every rank, by id.
+        // Exact sums of every rank's own particles, added limb by limb: the bits of one
+        // rank's, whatever the shares.
         let p = &sim.particles;
-        let born = self.born_from;
-        let ranged = |i: usize| !p.halo[i] && p.id[i] < born;
-        let t = unpack(&words).adding(p, ranged);
-        let my = moment(words[7], p, &ranged);
-        words = [t.mass, t.momentum_x, t.momentum_y, t.kinetic, t.internal, t.radiation, t.magnetic, my];
-        if self.rank + 1 < self.size {
-            self.world.process_at_rank(self.rank as i32 + 1).send(&words[..]);
-        }
-        self.world.process_at_rank(self.size as i32 - 1).broadcast_into(&mut words[..]);
-        let mut unplaced = Vec::new();
-        for i in (0..p.len()).filter(|&i| !p.halo[i] && p.id[i] >= born) {
-            p.pack(i, &mut unplaced);
-        }
-        let mut since = Particles::default();
-        for w in self.all_gather(&unplaced).0.chunks_exact(Particles::PACKED_WORDS) {
-            since.push_packed(w, false);
-        }
-        sort(&mut since);
-        let mut totals = unpack(&words).adding(&since, |_| true);
-        // Summed in the cloud's order every step (Team::cloud_sum): the same on every rank.
-        (totals.driven, totals.radiated) = (sim.driven_energy, sim.radiated_energy);
+        let mine = ParticleSums::of(p, |i| !p.halo[i]).words();
+        let mut all = vec![0i64; mine.len()];
+        self.world.all_reduce_into(&mine[..], &mut all[..], SystemOperation::sum());
+        let (mut totals, moment) = ParticleSums::from_words(&all);
         match sim.gravity {
-            Some(Gravity::Uniform { g }) => totals.gravitational = g * moment(words[7], &since, &|_| true),
+            Some(Gravity::Uniform { g }) => totals.gravitational = g * moment,
             Some(gravity @ Gravity::SelfGravity { .. }) => {
                 // ½ Σ m Φ needs the whole cloud's field: every rank sums it alike.
                 let mut s = Whole::default();
@@ -706,6 +656,9 @@ impl Crew for Ranks {
             }
             None => {}
         }
+        // Summed over every rank's particles every step (Team::cloud_sum): the same on
+        // every rank.
+        (totals.driven, totals.radiated) = (sim.driven_energy, sim.radiated_energy);
         let c = &sim.cloud_counts;
         let own = sim.particles.halo.iter().filter(|&&h| !h).count() as u64;
         let [particles, inserted, removed, degenerate_stencils] =

@@ -4,9 +4,12 @@
 //! Units: per unit depth in planar runs (kg/m, kg/s, J/m), whole-body totals in RZ
 //! (kg, kg·m/s, J). In RZ only the axial momentum (y) is a conserved total; the radial
 //! component of ring momenta sums to zero by symmetry and is not reported as one.
-//! Sums run in index order, so they are the same at any thread count.
+//! The sums are exact, rounded once ([`crate::exact_sum`]): the same bits at any
+//! thread count and over any number of ranks, whatever their shares.
 
+use crate::exact_sum::{ExactSum, LIMBS};
 use crate::particles::Particles;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -38,26 +41,9 @@ pub struct Totals {
 }
 
 impl Totals {
+    /// The particles' totals, a distributed run's halo left out.
     pub fn of(p: &Particles) -> Totals {
-        Totals::default().adding(p, |i| p.halo.get(i) != Some(&true))
-    }
-
-    /// These totals with the particles that are `counted` added in index order: the
-    /// sum a distributed run takes rank after rank, each rank's share next in the
-    /// cloud's order, to the bits of [`Totals::of`] for the whole cloud.
-    pub fn adding(mut self, p: &Particles, counted: impl Fn(usize) -> bool) -> Totals {
-        let t = &mut self;
-        for i in (0..p.len()).filter(|&i| counted(i)) {
-            let m = p.mass[i];
-            t.mass += m;
-            t.momentum_x += m * p.vx[i];
-            t.momentum_y += m * p.vy[i];
-            t.kinetic += 0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
-            t.internal += m * (p.e[i] + p.e_ionisation[i]);
-            t.radiation += m * p.e_radiation[i];
-            t.magnetic += m * p.emag[i];
-        }
-        self
+        ParticleSums::of(p, |i| p.halo.get(i) != Some(&true)).totals()
     }
 
     /// Kinetic, internal, gravitational, magnetic and radiation energy.
@@ -68,5 +54,90 @@ impl Totals {
     /// The energy less what the drive delivered: conserved.
     pub fn balance(&self) -> f64 {
         self.energy() - self.driven
+    }
+}
+
+/// The particles' quantities of [`Totals`] (mass, the momenta, the kinetic, internal,
+/// radiation and magnetic energies), each an exact sum, and `Σ m y` (kg m; uniform
+/// gravity's energy over g): what ranks add together, limb by limb.
+#[derive(Clone, Debug, Default)]
+pub struct ParticleSums {
+    pub sums: [ExactSum; ParticleSums::COUNT],
+}
+
+impl ParticleSums {
+    pub const COUNT: usize = 8;
+
+    /// The sums over the particles that are `counted`.
+    pub fn of(p: &Particles, counted: impl Fn(usize) -> bool + Sync) -> ParticleSums {
+        (0..p.len())
+            .into_par_iter()
+            .filter(|&i| counted(i))
+            .fold(ParticleSums::default, |mut s, i| {
+                let m = p.mass[i];
+                let terms = [
+                    m,
+                    m * p.vx[i],
+                    m * p.vy[i],
+                    0.5 * m * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]),
+                    m * (p.e[i] + p.e_ionisation[i]),
+                    m * p.e_radiation[i],
+                    m * p.emag[i],
+                    m * p.y[i],
+                ];
+                s.sums.iter_mut().zip(terms).for_each(|(sum, t)| sum.add(t));
+                s
+            })
+            .reduce(ParticleSums::default, |mut a, b| {
+                a.sums.iter_mut().zip(&b.sums).for_each(|(x, y)| x.merge(y));
+                a
+            })
+    }
+
+    /// The sums' limbs, one run of [`LIMBS`] a sum, and after them one word a sum that
+    /// is 1 where it took an infinity or a NaN: summed over ranks, word by word.
+    pub fn words(&self) -> Vec<i64> {
+        let mut words: Vec<i64> = self.sums.iter().flat_map(|s| s.limbs()).collect();
+        words.extend(self.sums.iter().map(|s| !s.is_finite() as i64));
+        words
+    }
+
+    /// The sums from [`ParticleSums::words`] summed over ranks: `(Totals, Σ m y)`.
+    pub fn from_words(words: &[i64]) -> (Totals, f64) {
+        let v: Vec<f64> = (0..Self::COUNT)
+            .map(|k| {
+                let limbs: [i64; LIMBS] = words[k * LIMBS..(k + 1) * LIMBS].try_into().expect("a sum's limbs");
+                if words[Self::COUNT * LIMBS + k] > 0 {
+                    f64::NAN
+                } else {
+                    ExactSum::from_limbs(limbs).value()
+                }
+            })
+            .collect();
+        (ParticleSums::totals_of(&v), v[7])
+    }
+
+    /// The totals (gravitational, drive and radiation left zero).
+    pub fn totals(&self) -> Totals {
+        let v: Vec<f64> = self.sums.iter().map(ExactSum::value).collect();
+        ParticleSums::totals_of(&v)
+    }
+
+    /// `Σ m y` (kg m).
+    pub fn moment(&self) -> f64 {
+        self.sums[7].value()
+    }
+
+    fn totals_of(v: &[f64]) -> Totals {
+        Totals {
+            mass: v[0],
+            momentum_x: v[1],
+            momentum_y: v[2],
+            kinetic: v[3],
+            internal: v[4],
+            radiation: v[5],
+            magnetic: v[6],
+            ..Totals::default()
+        }
     }
 }

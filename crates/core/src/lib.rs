@@ -13,6 +13,7 @@ pub mod damage;
 pub mod diagnostics;
 pub mod earth;
 pub mod eos;
+pub mod exact_sum;
 pub mod fragments;
 pub mod geometry;
 pub mod gravity;

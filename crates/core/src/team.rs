@@ -38,10 +38,10 @@ pub trait Team {
         false
     }
 
-    /// `Σ values[i]` over the particles this rank owns, summed over every rank in the
-    /// cloud's order, as one machine sums them in its index order.
+    /// `Σ values[i]` over the particles every rank owns, exactly
+    /// ([`crate::exact_sum`]): the same bits on any number of ranks.
     fn cloud_sum(&mut self, _particles: &Particles, values: &[f64]) -> f64 {
-        values.iter().sum()
+        crate::exact_sum::exact_sum(values.iter().copied())
     }
 
     /// Whether `flag` holds on any rank.
