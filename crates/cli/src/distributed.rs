@@ -52,11 +52,11 @@
 //! gathers every rank's own particles' places, masses and spacings (six words each) in
 //! the cloud's order, and sums their field at its own particles and its halo
 //! ([`gravity::Field::evaluate_at`]), as one rank sums it over the cloud. That is the
-//! whole cloud on every rank and the whole field's cost on every rank (`O(N log N +
-//! N L)` for Legendre order L): it does not shrink with more ranks, but it is a small
-//! part of a step (one sweep of a sorted list, where the step builds stencils and
-//! fluxes for every particle), and the cloud is already whole on every rank at the
-//! start ([`Crew::share`]).
+//! whole cloud on every rank and most of the field's cost on every rank (`O(N log N +
+//! N L)` for Legendre order L; measured at order 16 before the coefficients' table,
+//! a sixth of a step on one thread, `docs/performance.md`): it does not shrink with
+//! more ranks. The cloud is already whole on every rank at the start
+//! ([`Crew::share`]).
 //!
 //! **Ideal MHD.** The field is carried by the particles and acts through their faces:
 //! local. Three things are the whole cloud's: which free faces see the vacuum outside
@@ -85,7 +85,7 @@ use crate::run::{Crew, Tally};
 use anyhow::{bail, Result};
 use hefp_core::boundary::SideKind;
 use hefp_core::diagnostics::ParticleSums;
-use hefp_core::exact_sum::ExactSum;
+use hefp_core::exact_sum::{ExactSum, WORDS};
 use hefp_core::gravity::{self, Gravity};
 use hefp_core::team::{Team, Whole};
 use hefp_core::timestep::{Choice, Limit};
@@ -546,17 +546,11 @@ impl Team for Ranks {
         let start = Instant::now();
         let mut sum = ExactSum::default();
         (0..p.len()).filter(|&i| !p.halo[i]).for_each(|i| sum.add(values[i]));
-        let mut mine = sum.limbs().to_vec();
-        mine.push(!sum.is_finite() as i64);
-        let mut all = vec![0i64; mine.len()];
+        let mine = sum.words();
+        let mut all = [0i64; WORDS];
         self.world.all_reduce_into(&mine[..], &mut all[..], SystemOperation::sum());
         self.waited += start.elapsed().as_secs_f64();
-        match all.split_last() {
-            Some((&specials, limbs)) if specials == 0 => {
-                ExactSum::from_limbs(limbs.try_into().expect("a sum's limbs")).value()
-            }
-            _ => f64::NAN,
-        }
+        ExactSum::value_of_words(&all)
     }
 
     fn any_rank(&mut self, flag: bool) -> bool {

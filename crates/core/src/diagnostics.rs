@@ -7,7 +7,7 @@
 //! The sums are exact, rounded once ([`crate::exact_sum`]): the same bits at any
 //! thread count and over any number of ranks, whatever their shares.
 
-use crate::exact_sum::{ExactSum, LIMBS};
+use crate::exact_sum::{ExactSum, WORDS};
 use crate::particles::Particles;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -94,26 +94,15 @@ impl ParticleSums {
             })
     }
 
-    /// The sums' limbs, one run of [`LIMBS`] a sum, and after them one word a sum that
-    /// is 1 where it took an infinity or a NaN: summed over ranks, word by word.
+    /// The sums' [`ExactSum::words`], one run of [`WORDS`] a sum: what ranks add, word
+    /// by word.
     pub fn words(&self) -> Vec<i64> {
-        let mut words: Vec<i64> = self.sums.iter().flat_map(|s| s.limbs()).collect();
-        words.extend(self.sums.iter().map(|s| !s.is_finite() as i64));
-        words
+        self.sums.iter().flat_map(|s| s.words()).collect()
     }
 
     /// The sums from [`ParticleSums::words`] summed over ranks: `(Totals, Σ m y)`.
     pub fn from_words(words: &[i64]) -> (Totals, f64) {
-        let v: Vec<f64> = (0..Self::COUNT)
-            .map(|k| {
-                let limbs: [i64; LIMBS] = words[k * LIMBS..(k + 1) * LIMBS].try_into().expect("a sum's limbs");
-                if words[Self::COUNT * LIMBS + k] > 0 {
-                    f64::NAN
-                } else {
-                    ExactSum::from_limbs(limbs).value()
-                }
-            })
-            .collect();
+        let v: Vec<f64> = words.chunks_exact(WORDS).map(ExactSum::value_of_words).collect();
         (ParticleSums::totals_of(&v), v[7])
     }
 
@@ -121,11 +110,6 @@ impl ParticleSums {
     pub fn totals(&self) -> Totals {
         let v: Vec<f64> = self.sums.iter().map(ExactSum::value).collect();
         ParticleSums::totals_of(&v)
-    }
-
-    /// `Σ m y` (kg m).
-    pub fn moment(&self) -> f64 {
-        self.sums[7].value()
     }
 
     fn totals_of(v: &[f64]) -> Totals {

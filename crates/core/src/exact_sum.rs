@@ -2,7 +2,7 @@
 //! that spans the whole exponent range, rounded once, to the nearest `f64`, when read.
 //! The sum of a set of numbers is then the same bits in any order and any grouping:
 //! over threads, and over the ranks of a distributed run, whose partial sums are added
-//! limb by limb ([`ExactSum::limbs`], [`ExactSum::from_limbs`]). After Neal's (2015)
+//! word by word ([`ExactSum::words`], [`ExactSum::value_of_words`]). After Neal's (2015)
 //! "small superaccumulator", simplified: 32 bits of the integer in each 64-bit limb,
 //! so that 2³⁰ terms can be added before a carry pass. A sum that is a subnormal number
 //! may be rounded twice (it is not one of a run's totals).
@@ -11,7 +11,9 @@
 const LIMB_BITS: u32 = 32;
 /// A finite `f64` is a 53-bit integer times 2^(s − 1074), 0 ≤ s ≤ 2045: 2 098 bits,
 /// and a limb above them for the carries and the sign.
-pub const LIMBS: usize = 67;
+const LIMBS: usize = 67;
+/// Words of [`ExactSum::words`]: the limbs and a flag for infinities and NaNs.
+pub const WORDS: usize = LIMBS + 1;
 /// Terms added between carry passes (each limb gains less than 2³² a term).
 const CARRY_EVERY: u32 = 1 << 30;
 
@@ -83,20 +85,27 @@ impl ExactSum {
         self.added = 0;
     }
 
-    /// The limbs, carried (each below 2³² but the last): what ranks add, limb by limb,
-    /// to sum their partial sums (fewer than 2³¹ of them); the specials are lost, so
-    /// [`ExactSum::is_finite`] is agreed beside them.
-    pub fn limbs(&self) -> [i64; LIMBS] {
+    /// The sum as words that ranks add, word by word, to sum their partial sums (fewer
+    /// than 2³¹ of them): the limbs, carried (each below 2³² but the last), and a last
+    /// word that is 1 where an infinity or a NaN was added.
+    pub fn words(&self) -> [i64; WORDS] {
         let mut s = self.clone();
         s.carry();
-        s.limbs
+        let mut words = [0; WORDS];
+        words[..LIMBS].copy_from_slice(&s.limbs);
+        words[LIMBS] = !s.is_finite() as i64;
+        words
     }
 
-    /// A sum from limbs that are sums of [`ExactSum::limbs`].
-    pub fn from_limbs(limbs: [i64; LIMBS]) -> ExactSum {
-        let mut s = ExactSum { limbs, added: 0, special: 0.0 };
+    /// The sum of sums whose [`ExactSum::words`] were added into `words`, rounded: NaN
+    /// where any took an infinity or a NaN.
+    pub fn value_of_words(words: &[i64]) -> f64 {
+        if words[LIMBS] > 0 {
+            return f64::NAN;
+        }
+        let mut s = ExactSum { limbs: words[..LIMBS].try_into().expect("a sum's limbs"), added: 0, special: 0.0 };
         s.carry();
-        s
+        s.value()
     }
 
     /// Whether no infinity or NaN was added.
@@ -206,18 +215,22 @@ mod tests {
             .collect();
         let mut merged = parts.pop().expect("a part");
         parts.iter().for_each(|p| merged.merge(p));
-        // As ranks add their limbs.
-        let mut limbs = [0i64; LIMBS];
+        // As ranks add their words.
+        let mut words = [0i64; WORDS];
         for c in terms.chunks(777) {
             let mut s = ExactSum::default();
             c.iter().for_each(|&v| s.add(v));
-            for (a, b) in limbs.iter_mut().zip(s.limbs()) {
+            for (a, b) in words.iter_mut().zip(s.words()) {
                 *a += b;
             }
         }
         assert_eq!(whole.to_bits(), backwards.to_bits());
         assert_eq!(whole.to_bits(), merged.value().to_bits());
-        assert_eq!(whole.to_bits(), ExactSum::from_limbs(limbs).value().to_bits());
+        assert_eq!(whole.to_bits(), ExactSum::value_of_words(&words).to_bits());
+        let mut infinite = ExactSum::default();
+        infinite.add(f64::INFINITY);
+        words.iter_mut().zip(infinite.words()).for_each(|(a, b)| *a += b);
+        assert!(ExactSum::value_of_words(&words).is_nan());
         // And within the rounding of the plain sum.
         let plain: f64 = terms.iter().sum();
         assert!((whole - plain).abs() <= 1e-12 * whole.abs());

@@ -935,7 +935,7 @@ impl Simulation {
         grow_cracks(&mut self.particles, &self.work.saved, &self.materials, dt);
         self.work.spare = std::mem::replace(&mut self.work.saved, predicted);
         if self.mhd.is_some() {
-            // In the cloud's order: the same sum at any thread count and any ranks.
+            // Exactly: the same sum at any thread count and any ranks.
             let w = &mut self.work;
             w.driven.clear();
             w.driven.extend(w.rates0.driven.iter().zip(&w.rates1.driven).map(|(a, b)| 0.5 * (a + b)));
