@@ -13,20 +13,24 @@ use hefp::run::{load_checkpoint, RunState};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// Runs `hefp args` on `ranks` ranks with mpirun, one thread each (the machine has two
-/// cores), and says what went wrong if it failed.
-fn hefp(ranks: usize, args: &[&str]) {
+/// Runs `hefp args --quiet` on `ranks` ranks with mpirun, one thread each (the machine
+/// has two cores).
+fn mpirun(ranks: usize, args: &[&str]) -> std::process::Output {
     let bin = env!("CARGO_BIN_EXE_hefp");
-    let mut cmd = Command::new("mpirun");
-    cmd.args(["-n", &ranks.to_string(), "--oversubscribe", bin]);
-    let out = cmd
+    Command::new("mpirun")
+        .args(["-n", &ranks.to_string(), "--oversubscribe", bin])
         .args(args)
         .arg("--quiet")
         .env("RAYON_NUM_THREADS", "1")
         .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
         .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
         .output()
-        .expect("mpirun and hefp start");
+        .expect("mpirun and hefp start")
+}
+
+/// [`mpirun`], and says what went wrong if it failed.
+fn hefp(ranks: usize, args: &[&str]) {
+    let out = mpirun(ranks, args);
     assert!(
         out.status.success(),
         "hefp {args:?} on {ranks:?} ranks failed:\n{}{}",
@@ -208,14 +212,7 @@ fn a_rank_that_cannot_write_stops_every_rank_with_its_message() {
     // The series file the leader rewrites at every output is a folder now.
     std::fs::remove_file(dir.join("output.pvd")).expect("series");
     std::fs::create_dir(dir.join("output.pvd")).expect("folder");
-    let out = Command::new("mpirun")
-        .args(["-n", "2", "--oversubscribe", env!("CARGO_BIN_EXE_hefp"), "run", "--quiet", "--restart"])
-        .arg(dir)
-        .env("RAYON_NUM_THREADS", "1")
-        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
-        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-        .output()
-        .expect("mpirun and hefp start");
+    let out = mpirun(2, &["run", "--restart", dir.to_str().expect("utf-8")]);
     let said = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success(), "the run went on: {said}");
     // The run stops, every rank with the leader's message (mpirun may cut the others'

@@ -58,7 +58,9 @@ pub struct Field {
     /// The points the field is wanted at, where they are not the rings, by radius.
     at: Vec<Ring>,
     /// Each ring's `density × P_l(μ)`, l = 0 … L, by its index (the sweep's
-    /// coefficients, computed once in parallel rather than at each of its edges).
+    /// coefficients, computed once in parallel rather than at each of its edges; read
+    /// by index, the one scattered read of the sweep, which costs less than the
+    /// polynomials it saves: `docs/performance.md`).
     moments: Vec<f64>,
 }
 
@@ -509,6 +511,33 @@ mod tests {
             worst = worst.max(err);
         }
         assert!(worst < 1e-3, "worst relative error {worst:e}");
+    }
+
+    #[test]
+    fn a_point_where_a_ring_lies_gets_the_rings_own_field() {
+        // A distributed rank's points: every third ring (its own and halo), in another
+        // order, and a point between rings, against the field of all of them at once.
+        let [x, y, m, h] = sphere(6.371e6, 1e5, 30, 20, |r| 1e4 - 1e-3 * r);
+        let g = Gravity::SelfGravity { centre: 1e5, order: 8 };
+        let (mut gx, mut gy, mut phi) = (vec![], vec![], vec![]);
+        Field::default().evaluate(&g, &x, &y, &m, &h, &mut gx, &mut gy, &mut phi);
+        let whole = Whole { x: x.clone(), y: y.clone(), mass: m.clone(), h: h.clone() };
+        let picked: Vec<usize> = (0..x.len()).rev().step_by(3).collect();
+        let mut px: Vec<f64> = picked.iter().map(|&i| x[i]).collect();
+        let mut py: Vec<f64> = picked.iter().map(|&i| y[i]).collect();
+        // Two rings on one ray (the sphere is laid shell by shell, 20 angles each).
+        let (i, j) = (10 * 20 + 5, 11 * 20 + 5);
+        px.push(0.5 * (x[i] + x[j]));
+        py.push(0.5 * (y[i] + y[j]));
+        let (mut ax, mut ay, mut aphi) = (vec![], vec![], vec![]);
+        Field::default().evaluate_at(&g, &whole, (&px, &py), &mut ax, &mut ay, &mut aphi);
+        for (k, &i) in picked.iter().enumerate() {
+            assert_eq!([ax[k], ay[k], aphi[k]], [gx[i], gy[i], phi[i]], "ring {i}");
+        }
+        // The point between them, radially, lies between their potentials.
+        let last = picked.len();
+        let (lo, hi) = (phi[i].min(phi[j]), phi[i].max(phi[j]));
+        assert!(aphi[last] > lo && aphi[last] < hi, "{} not within [{lo}, {hi}]", aphi[last]);
     }
 
     #[test]
