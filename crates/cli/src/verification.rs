@@ -1388,6 +1388,9 @@ pub struct GurneyResult {
     pub record: Vec<(f64, f64, f64)>,
     /// Total energy at the end over that at the start, minus one.
     pub energy_drift: f64,
+    /// The energy lifting gases to their floor added (`gas_energy_floor = "clamp"`),
+    /// over the total at the start.
+    pub floor_share: f64,
 }
 
 /// The materials and bodies of a Gurney problem: a rectangle of the explosive (`charge`,
@@ -1443,7 +1446,7 @@ fn metal_history(
     name: &str,
     stops: usize,
     measure: impl Fn(&Simulation) -> (f64, f64),
-) -> Result<(f64, Vec<(f64, f64, f64)>, f64)> {
+) -> Result<(f64, Vec<(f64, f64, f64)>, f64, f64)> {
     let scenario = Scenario::parse(text, name).map_err(|e| anyhow!("{e}"))?;
     let end = scenario.run.end_time;
     let mut sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
@@ -1458,7 +1461,8 @@ fn metal_history(
         let (x, v) = measure(&sim);
         record.push((sim.time, x, v));
     }
-    Ok((start, record, Totals::of(&sim.particles).energy() / before - 1.0))
+    let drift = Totals::of(&sim.particles).energy() / before - 1.0;
+    Ok((start, record, drift, sim.floor_energy / before.abs()))
 }
 
 /// Mass means of (position component, velocity) over the copper (material 1) whose
@@ -1501,6 +1505,11 @@ max = [0.2, {length}]
 xmin = "axis"
 ymin = "wall"
 ymax = "wall"
+[numerics]
+# Products that escape the tube once its wall has stretched thin spread into vacuum
+# and fall below their floor (docs/verification.md); the energy lifting them adds is
+# reported beside the wall's speed.
+gas_energy_floor = "clamp"
 [numerics.cloud]
 split_ratio = 2.0
 {bodies}[[detonator]]
@@ -1518,12 +1527,13 @@ at = [0.0, 0.0]
     );
     // Position: the wall's mean radius over its initial one; velocity: radial.
     let wall = |sim: &Simulation| station_mean(sim, station, false, |i| (sim.particles.x[i], sim.particles.vx[i]));
-    let (r0, mut record, energy_drift) = metal_history(&text, "cylinder_test.toml", 30, wall)?;
+    let (r0, mut record, energy_drift, floor_share) = metal_history(&text, "cylinder_test.toml", 30, wall)?;
     for q in &mut record {
         q.1 /= r0;
     }
     let mass_ratio = 8930.0 * (r2 * r2 - r1 * r1) / (rho_e * r1 * r1);
-    Ok(GurneyResult { explosive, mass_ratio, gurney: sqrt_2e / (mass_ratio + 0.5).sqrt(), record, energy_drift })
+    let gurney = sqrt_2e / (mass_ratio + 0.5).sqrt();
+    Ok(GurneyResult { explosive, mass_ratio, gurney, record, energy_drift, floor_share })
 }
 
 /// The symmetric sandwich with a grazing detonation, planar: a 10 mm charge between two
@@ -1573,12 +1583,13 @@ normal = [1.0, 0.0]
         let p = &sim.particles;
         station_mean(sim, station, true, |i| (p.y[i], p.vx[i].hypot(p.vy[i])))
     };
-    let (y0, mut record, energy_drift) = metal_history(&text, "sandwich.toml", 25, plate)?;
+    let (y0, mut record, energy_drift, floor_share) = metal_history(&text, "sandwich.toml", 25, plate)?;
     for q in &mut record {
         q.1 = (q.1 - y0) / half;
     }
     let mass_ratio = 8930.0 * b / (rho_e * half);
-    Ok(GurneyResult { explosive, mass_ratio, gurney: sqrt_2e / (mass_ratio + 1.0 / 3.0).sqrt(), record, energy_drift })
+    let gurney = sqrt_2e / (mass_ratio + 1.0 / 3.0).sqrt();
+    Ok(GurneyResult { explosive, mass_ratio, gurney, record, energy_drift, floor_share })
 }
 
 /// An isothermal column of ideal gas (γ = 1.4) at rest under a uniform gravity, between

@@ -457,10 +457,14 @@ fn detonation(md: &mut String, out: &Path) -> Result<()> {
     Ok(())
 }
 
+/// The most energy, over the total, that lifting gases to their floor may add to a
+/// Gurney run whose wall speed is judged.
+const FLOOR_SHARE: f64 = 1e-3;
+
 /// The cylinder test against Gurney: TNT at 1 and 0.5 mm in a quick run, and Composition B,
 /// Octol and PETN at 0.5 mm besides in a full one; the target is judged at 0.5 mm.
 fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
-    writeln!(md, "## Cylinder test (copper tube, inner radius 13 mm, wall 2.6 mm, 300 mm long between walls, lit on the axis at one end)\n\nWall: the mass mean of the copper within 2 mm of z = 100 mm. Gurney: `√(2E) (M/C + 1/2)^(−1/2)` with the tabulated √(2E). TNT at two spacings; the others at the finer.\n\n| explosive | spacing, mm | M/C | √(2E), m/s | Gurney, m/s | wall at R/R0 ≈ 2, m/s | at the end, m/s | R/R0 at the end | error at the end | energy drift |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")?;
+    writeln!(md, "## Cylinder test (copper tube, inner radius 13 mm, wall 2.6 mm, 300 mm long between walls, lit on the axis at one end)\n\nWall: the mass mean of the copper within 2 mm of z = 100 mm. Gurney: `√(2E) (M/C + 1/2)^(−1/2)` with the tabulated √(2E). TNT at two spacings; the others at the finer.\n\n| explosive | spacing, mm | M/C | √(2E), m/s | Gurney, m/s | wall at R/R0 ≈ 2, m/s | at the end, m/s | R/R0 at the end | error at the end | energy drift | lifted to the floor |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")?;
     let (coarse, fine) = (0.001, 0.0005);
     let mut runs: Vec<(&'static str, f64)> = vec![("tnt", coarse), ("tnt", fine)];
     if scale == 1 {
@@ -475,25 +479,27 @@ fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
             Ok(r) => r,
             Err(e) => {
                 ok = false;
-                writeln!(md, "| {explosive} | {:.1} | – | – | – | – | – | – | stopped: {e} | – |", 1e3 * spacing)?;
+                writeln!(md, "| {explosive} | {:.1} | – | – | – | – | – | – | stopped: {e} | – | – |", 1e3 * spacing)?;
                 continue;
             }
         };
         let &(_, expansion, v) = r.record.last().expect("a record");
         let at2 = r.record.iter().find(|q| q.1 >= 2.0).map_or(f64::NAN, |q| q.2);
         let e = v / r.gurney - 1.0;
+        // The products lifted to their floor must not be what moves the wall.
         if spacing == fine {
-            ok &= e.abs() <= 0.05;
+            ok &= e.abs() <= 0.05 && r.floor_share <= FLOOR_SHARE;
         }
         let sqrt_2e = verification::GURNEY.iter().find(|g| g.0 == explosive).map_or(f64::NAN, |g| g.1);
         writeln!(
             md,
-            "| {explosive} | {:.1} | {:.2} | {sqrt_2e:.0} | {:.0} | {at2:.0} | {v:.0} | {expansion:.2} | {:+.1} % | {:.1e} |",
+            "| {explosive} | {:.1} | {:.2} | {sqrt_2e:.0} | {:.0} | {at2:.0} | {v:.0} | {expansion:.2} | {:+.1} % | {:.1e} | {:.1e} |",
             1e3 * spacing,
             r.mass_ratio,
             r.gurney,
             100.0 * e,
-            r.energy_drift
+            r.energy_drift,
+            r.floor_share
         )?;
         if explosive == "tnt" {
             tnt.push((spacing, r));
@@ -526,7 +532,12 @@ fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
         )?;
         writeln!(md, "\n![cylinder test](cylinder_test_tnt.png)")?;
     }
-    writeln!(md, "\nTarget: the wall within 5 % of Gurney once well expanded, at {} mm: {}\n", 1e3 * fine, pass(ok))?;
+    writeln!(
+        md,
+        "\nThe products that escape the tube once its wall has thinned spread into vacuum and fall below their energy floor; the run lifts them back (`gas_energy_floor = \"clamp\"`), and the last column is the energy that added, over the total. Target: the wall within 5 % of Gurney once well expanded, at {} mm, with at most {FLOOR_SHARE:.0e} of the energy lifted: {}\n",
+        1e3 * fine,
+        pass(ok)
+    )?;
     Ok(())
 }
 
