@@ -1390,7 +1390,7 @@ pub struct GurneyResult {
     pub energy_drift: f64,
     /// The energy lifting gases to their floor added (`gas_energy_floor = "clamp"`),
     /// over the total at the start.
-    pub floor_share: f64,
+    pub floor_fraction: f64,
 }
 
 /// The materials and bodies of a Gurney problem: a rectangle of the explosive (`charge`,
@@ -1527,13 +1527,13 @@ at = [0.0, 0.0]
     );
     // Position: the wall's mean radius over its initial one; velocity: radial.
     let wall = |sim: &Simulation| station_mean(sim, station, false, |i| (sim.particles.x[i], sim.particles.vx[i]));
-    let (r0, mut record, energy_drift, floor_share) = metal_history(&text, "cylinder_test.toml", 30, wall)?;
+    let (r0, mut record, energy_drift, floor_fraction) = metal_history(&text, "cylinder_test.toml", 30, wall)?;
     for q in &mut record {
         q.1 /= r0;
     }
     let mass_ratio = 8930.0 * (r2 * r2 - r1 * r1) / (rho_e * r1 * r1);
     let gurney = sqrt_2e / (mass_ratio + 0.5).sqrt();
-    Ok(GurneyResult { explosive, mass_ratio, gurney, record, energy_drift, floor_share })
+    Ok(GurneyResult { explosive, mass_ratio, gurney, record, energy_drift, floor_fraction })
 }
 
 /// The symmetric sandwich with a grazing detonation, planar: a 10 mm charge between two
@@ -1583,13 +1583,13 @@ normal = [1.0, 0.0]
         let p = &sim.particles;
         station_mean(sim, station, true, |i| (p.y[i], p.vx[i].hypot(p.vy[i])))
     };
-    let (y0, mut record, energy_drift, floor_share) = metal_history(&text, "sandwich.toml", 25, plate)?;
+    let (y0, mut record, energy_drift, floor_fraction) = metal_history(&text, "sandwich.toml", 25, plate)?;
     for q in &mut record {
         q.1 = (q.1 - y0) / half;
     }
     let mass_ratio = 8930.0 * b / (rho_e * half);
     let gurney = sqrt_2e / (mass_ratio + 1.0 / 3.0).sqrt();
-    Ok(GurneyResult { explosive, mass_ratio, gurney, record, energy_drift, floor_share })
+    Ok(GurneyResult { explosive, mass_ratio, gurney, record, energy_drift, floor_fraction })
 }
 
 /// An isothermal column of ideal gas (γ = 1.4) at rest under a uniform gravity, between

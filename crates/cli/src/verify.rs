@@ -459,7 +459,7 @@ fn detonation(md: &mut String, out: &Path) -> Result<()> {
 
 /// The most energy, over the total, that lifting gases to their floor may add to a
 /// Gurney run whose wall speed is judged.
-const FLOOR_SHARE: f64 = 1e-3;
+const FLOOR_FRACTION: f64 = 1e-3;
 
 /// The cylinder test against Gurney: TNT at 1 and 0.5 mm in a quick run, and Composition B,
 /// Octol and PETN at 0.5 mm besides in a full one; the target is judged at 0.5 mm.
@@ -488,7 +488,7 @@ fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
         let e = v / r.gurney - 1.0;
         // The products lifted to their floor must not be what moves the wall.
         if spacing == fine {
-            ok &= e.abs() <= 0.05 && r.floor_share <= FLOOR_SHARE;
+            ok &= e.abs() <= 0.05 && r.floor_fraction <= FLOOR_FRACTION;
         }
         let sqrt_2e = verification::GURNEY.iter().find(|g| g.0 == explosive).map_or(f64::NAN, |g| g.1);
         writeln!(
@@ -499,7 +499,7 @@ fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
             r.gurney,
             100.0 * e,
             r.energy_drift,
-            r.floor_share
+            r.floor_fraction
         )?;
         if explosive == "tnt" {
             tnt.push((spacing, r));
@@ -534,7 +534,7 @@ fn cylinder(md: &mut String, out: &Path, scale: usize) -> Result<()> {
     }
     writeln!(
         md,
-        "\nThe products that escape the tube once its wall has thinned spread into vacuum and fall below their energy floor; the run lifts them back (`gas_energy_floor = \"clamp\"`), and the last column is the energy that added, over the total. Target: the wall within 5 % of Gurney once well expanded, at {} mm, with at most {FLOOR_SHARE:.0e} of the energy lifted: {}\n",
+        "\nThe products that escape the tube once its wall has thinned spread into vacuum and fall below their energy floor; the run lifts them back (`gas_energy_floor = \"clamp\"`), and the last column is the energy that added, over the total. Target: the wall within 5 % of Gurney once well expanded, at {} mm, with at most {FLOOR_FRACTION:.0e} of the energy lifted: {}\n",
         1e3 * fine,
         pass(ok)
     )?;
