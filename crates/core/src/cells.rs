@@ -23,6 +23,7 @@
 //! Planar: `V = A` and face area `l` per unit depth.
 
 use crate::neighbours::{CellGrid, NeighbourList, MAX_CLIP};
+use crate::ragged::{Ragged, BLOCK};
 use rayon::prelude::*;
 
 /// Half-width of the box a cell is cut from, in spacings: large enough never to cut a
@@ -70,19 +71,11 @@ pub struct Cells {
     /// Centroid of the planar cell (m).
     pub centroid_x: Vec<f64>,
     pub centroid_y: Vec<f64>,
-    /// The faces of particle i are `blocks[i / BLOCK][first[i]..][..face_count[i]]`:
-    /// one growable array per block of particles, so that the store holds only the
-    /// faces there are (a fixed number of slots per particle took 1.3 kB each) and is
-    /// filled block by block in parallel, in the same order at any thread count.
-    pub face_count: Vec<u32>,
-    first: Vec<u32>,
-    blocks: Vec<Vec<Face>>,
+    /// The faces of each particle.
+    faces: Ragged<Face>,
     /// Scratch for [`Cells::share_faces`].
-    shared: Vec<Vec<Face>>,
+    cut: Ragged<Face>,
 }
-
-/// Particles per block of the face store.
-const BLOCK: usize = 256;
 
 #[derive(Clone, Copy)]
 struct Vertex {
@@ -403,48 +396,46 @@ impl Cells {
         lattice: Option<f64>,
         axisymmetric: bool,
     ) {
-        let n = list.count.len();
+        let n = list.len();
         for v in [&mut self.area, &mut self.volume, &mut self.centroid_x, &mut self.centroid_y] {
             v.resize(n, 0.0);
         }
-        self.face_count.resize(n, 0);
-        self.first.resize(n, 0);
-        self.blocks.resize_with(n.div_ceil(BLOCK), Vec::new);
         match lattice {
             Some(size) => grid.build_on_lattice(pts.x, pts.y, size),
             None => grid.build_scaled(pts.x, pts.y, h, 0.75),
         }
         let grid = &*grid;
         (
-            self.blocks.par_iter_mut(),
+            self.faces.refill(n),
+            list.clip.refill(n),
             self.area.par_chunks_mut(BLOCK),
             self.volume.par_chunks_mut(BLOCK),
             self.centroid_x.par_chunks_mut(BLOCK),
             self.centroid_y.par_chunks_mut(BLOCK),
-            self.face_count.par_chunks_mut(BLOCK),
-            self.first.par_chunks_mut(BLOCK),
-            list.clip[..n * MAX_CLIP].par_chunks_mut(BLOCK * MAX_CLIP),
-            list.clip_count[..n].par_chunks_mut(BLOCK),
         )
             .into_par_iter()
-            .enumerate()
             .for_each_init(
                 || {
                     let v = Vec::with_capacity(MAX_VERTICES);
-                    (v.clone(), v, Vec::with_capacity(MAX_CLIP), [Face::default(); MAX_FACES])
+                    (v.clone(), v, Vec::with_capacity(MAX_CLIP), [0u32; MAX_CLIP], [Face::default(); MAX_FACES])
                 },
-                |(poly, scratch, found, faces), (b, (block, area, volume, cx, cy, count, first, slots, clip_count))| {
-                    block.clear();
+                |(poly, scratch, found, slots, faces), (mut block, mut clips, area, volume, cx, cy)| {
                     for k in 0..area.len() {
-                        let i = b * BLOCK + k;
-                        let slots = &mut slots[k * MAX_CLIP..(k + 1) * MAX_CLIP];
+                        let i = block.start + k;
                         voronoi(i, grid, pts, h[i], poly, scratch);
-                        clip_count[k] = clip_list(i, h[i], poly, pts, found, slots);
-                        finish_outline(i, &slots[..clip_count[k] as usize], pts, h[i], poly, scratch);
-                        let out = (&mut area[k], &mut volume[k], &mut count[k], &mut *faces);
-                        measure(i, poly, pts, axisymmetric, out, (&mut cx[k], &mut cy[k]));
-                        first[k] = block.len() as u32;
-                        block.extend_from_slice(&faces[..count[k] as usize]);
+                        let c = clip_list(i, h[i], poly, pts, found, slots) as usize;
+                        clips.set(k, &slots[..c]);
+                        finish_outline(i, &slots[..c], pts, h[i], poly, scratch);
+                        let mut count = 0;
+                        measure(
+                            i,
+                            poly,
+                            pts,
+                            axisymmetric,
+                            (&mut area[k], &mut volume[k], &mut count, &mut *faces),
+                            (&mut cx[k], &mut cy[k]),
+                        );
+                        block.set(k, &faces[..count as usize]);
                     }
                 },
             );
@@ -469,16 +460,14 @@ impl Cells {
             }
             missing.sort_unstable();
             missing.dedup();
+            let mut clips = [0u32; MAX_CLIP];
             for &(j, i) in &missing {
                 let j = j as usize;
-                let c = list.clip_count[j] as usize;
-                let slot = if c < MAX_CLIP {
-                    list.clip_count[j] += 1;
-                    c
-                } else {
-                    MAX_CLIP - 1
-                };
-                list.clip[j * MAX_CLIP + slot] = i;
+                let c = list.clip_of(j).len();
+                clips[..c].copy_from_slice(list.clip_of(j));
+                let slot = c.min(MAX_CLIP - 1);
+                clips[slot] = i;
+                list.clip.replace(j, &clips[..slot + 1]);
             }
             let mut last = u32::MAX;
             for &(j, _) in &missing {
@@ -487,14 +476,12 @@ impl Cells {
                 }
                 last = j;
                 let j = j as usize;
-                let out = (&mut self.area[j], &mut self.volume[j], &mut self.face_count[j], &mut faces);
+                let mut count = 0;
+                let out = (&mut self.area[j], &mut self.volume[j], &mut count, &mut faces);
                 let centroid = (&mut self.centroid_x[j], &mut self.centroid_y[j]);
                 outline(j, list, pts, h[j], &mut poly, &mut scratch);
                 measure(j, &poly, pts, axisymmetric, out, centroid);
-                // The cut again goes to the end of its block (what it had is left unused).
-                let block = &mut self.blocks[j / BLOCK];
-                self.first[j] = block.len() as u32;
-                block.extend_from_slice(&faces[..self.face_count[j] as usize]);
+                self.faces.replace(j, &faces[..count as usize]);
             }
         }
         self.share_faces(axisymmetric);
@@ -508,7 +495,7 @@ impl Cells {
     /// cell has no face with this one) borders vacuum all along. The face is computed from the lower-numbered particle's view, so the two
     /// copies agree bit for bit and pair fluxes conserve momentum and energy exactly.
     fn share_faces(&mut self, axisymmetric: bool) {
-        let n = self.face_count.len();
+        let n = self.faces.len();
         let shared = |f: &Face, g: &Face| -> Face {
             // Tangent of f; g lies on the same line, its interval measured along it.
             let (tx, ty) = (-f.ny, f.nx);
@@ -521,19 +508,18 @@ impl Cells {
             let area = if axisymmetric { 2.0 * std::f64::consts::PI * mx.max(0.0) * len } else { len };
             Face { neighbour: f.neighbour, area, nx: f.nx, ny: f.ny, mx, my, len }
         };
-        let mut out = std::mem::take(&mut self.shared);
-        out.resize_with(self.blocks.len(), Vec::new);
-        let this = &*self;
-        out.par_iter_mut().enumerate().for_each(|(b, block)| {
-            block.clone_from(&this.blocks[b]);
-            for i in b * BLOCK..((b + 1) * BLOCK).min(n) {
-                let start = this.first[i] as usize;
-                for f in block[start..start + this.face_count[i] as usize].iter_mut() {
+        let mut cut = std::mem::take(&mut self.cut);
+        cut.copy_from(&self.faces);
+        let this = &cut;
+        self.faces.blocks_mut().for_each(|mut block| {
+            for k in 0..block.len() {
+                let i = block.start + k;
+                for f in block.get_mut(k) {
                     let j = f.neighbour as usize;
                     if j >= n {
                         continue;
                     }
-                    let Some(g) = this.faces_of(j).iter().find(|g| g.neighbour as usize == i) else {
+                    let Some(g) = this.of(j).iter().find(|g| g.neighbour as usize == i) else {
                         f.neighbour = VACUUM;
                         continue;
                     };
@@ -546,12 +532,11 @@ impl Cells {
                 }
             }
         });
-        self.shared = std::mem::replace(&mut self.blocks, out);
+        self.cut = cut;
     }
 
     pub fn faces_of(&self, i: usize) -> &[Face] {
-        let start = self.first[i] as usize;
-        &self.blocks[i / BLOCK][start..start + self.face_count[i] as usize]
+        self.faces.of(i)
     }
 }
 

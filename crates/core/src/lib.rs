@@ -26,6 +26,7 @@ pub mod opacity;
 pub mod order;
 pub mod particles;
 pub mod physics;
+pub mod ragged;
 pub mod rays;
 pub mod resistivity;
 pub mod simulation;

@@ -15,6 +15,7 @@
 //! The brute-force search [`select_brute_force`] applies the same rule over all points
 //! and is the oracle of the tests.
 
+use crate::ragged::{Ragged, BLOCK};
 use crate::stencil;
 use rayon::prelude::*;
 
@@ -31,34 +32,34 @@ pub struct SelectionRule {
     pub min_neighbours: usize,
 }
 
-/// Flat neighbour lists with a fixed stride of [`MAX_NEIGHBOURS`] slots.
+/// Every real particle's stencil and clip list.
 #[derive(Clone, Debug, Default)]
 pub struct NeighbourList {
-    pub count: Vec<u32>,
-    pub index: Vec<u32>,
+    /// The stencil of each particle, nearest first.
+    pub index: Ragged<u32>,
     /// Bit k set: sector k holds no neighbour.
     pub empty_sectors: Vec<u8>,
     /// The points whose bisectors cut the particle's cell: its Voronoi (Delaunay)
     /// neighbours among all points, set by [`crate::cells::Cells::build`].
-    pub clip_count: Vec<u32>,
-    pub clip: Vec<u32>,
+    pub clip: Ragged<u32>,
 }
 
 impl NeighbourList {
-    pub fn of(&self, i: usize) -> &[u32] {
-        &self.index[i * MAX_NEIGHBOURS..i * MAX_NEIGHBOURS + self.count[i] as usize]
+    /// Number of real particles.
+    pub fn len(&self) -> usize {
+        self.empty_sectors.len()
     }
 
-    pub fn resize(&mut self, n: usize) {
-        self.count.resize(n, 0);
-        self.index.resize(n * MAX_NEIGHBOURS, 0);
-        self.empty_sectors.resize(n, 0);
-        self.clip_count.resize(n, 0);
-        self.clip.resize(n * MAX_CLIP, 0);
+    pub fn is_empty(&self) -> bool {
+        self.empty_sectors.is_empty()
+    }
+
+    pub fn of(&self, i: usize) -> &[u32] {
+        self.index.of(i)
     }
 
     pub fn clip_of(&self, i: usize) -> &[u32] {
-        &self.clip[i * MAX_CLIP..i * MAX_CLIP + self.clip_count[i] as usize]
+        self.clip.of(i)
     }
 }
 
@@ -282,61 +283,64 @@ impl CellGrid {
 pub fn select(grid: &mut CellGrid, px: &[f64], py: &[f64], h: &[f64], rule: &SelectionRule, list: &mut NeighbourList) {
     let n = h.len();
     grid.build_scaled(px, py, h, 0.5 * rule.stencil_factor);
-    list.resize(n);
+    list.empty_sectors.resize(n, 0);
     let grid = &*grid;
-    list.index
-        .par_chunks_mut(MAX_NEIGHBOURS)
-        .zip(list.count.par_iter_mut())
-        .zip(list.empty_sectors.par_iter_mut())
-        .enumerate()
-        .for_each_init(Vec::new, |cand, (i, ((out, count), empty))| {
-            let (xi, yi) = (px[i], py[i]);
-            let gather = |cand: &mut Vec<(f64, u32)>, r: f64| {
-                cand.clear();
-                grid.for_each_near(xi, yi, r, |j| {
-                    if j as usize != i {
-                        let d2 = (px[j as usize] - xi).powi(2) + (py[j as usize] - yi).powi(2);
-                        if d2 <= r * r {
-                            cand.push((d2, j));
+    list.index.refill(n).zip(list.empty_sectors.par_chunks_mut(BLOCK)).for_each_init(
+        || (Vec::new(), [0u32; MAX_NEIGHBOURS]),
+        |(cand, out), (mut block, empty)| {
+            for (k, empty) in empty.iter_mut().enumerate() {
+                let i = block.start + k;
+                let (xi, yi) = (px[i], py[i]);
+                let gather = |cand: &mut Vec<(f64, u32)>, r: f64| {
+                    cand.clear();
+                    grid.for_each_near(xi, yi, r, |j| {
+                        if j as usize != i {
+                            let d2 = (px[j as usize] - xi).powi(2) + (py[j as usize] - yi).powi(2);
+                            if d2 <= r * r {
+                                cand.push((d2, j));
+                            }
                         }
-                    }
-                });
-            };
-            // First the stencil's own disc: if it fills every sector and the smallest
-            // stencil and is well conditioned, no point farther out could join (the
-            // rule takes a farther point only for an empty sector, a short stencil or
-            // a widening), so the full search would choose the same.
-            let r = rule.search_factor * h[i];
-            let disc = (rule.stencil_factor * h[i]).min(r);
-            gather(cand, disc);
-            let (k, e, widened) = select_from(cand, xi, yi, h[i], rule, px, py, out);
-            (*count, *empty) = if e == 0 && k as usize >= rule.min_neighbours && !widened {
-                (k, e)
-            } else {
-                gather(cand, r);
-                let (k, e, _) = select_from(cand, xi, yi, h[i], rule, px, py, out);
-                (k, e)
-            };
-        });
+                    });
+                };
+                // First the stencil's own disc: if it fills every sector and the smallest
+                // stencil and is well conditioned, no point farther out could join (the
+                // rule takes a farther point only for an empty sector, a short stencil or
+                // a widening), so the full search would choose the same.
+                let r = rule.search_factor * h[i];
+                let disc = (rule.stencil_factor * h[i]).min(r);
+                gather(cand, disc);
+                let (mut count, e, widened) = select_from(cand, xi, yi, h[i], rule, px, py, out);
+                *empty = e;
+                if e != 0 || (count as usize) < rule.min_neighbours || widened {
+                    gather(cand, r);
+                    (count, *empty, _) = select_from(cand, xi, yi, h[i], rule, px, py, out);
+                }
+                block.set(k, &out[..count as usize]);
+            }
+        },
+    );
 }
 
 /// The same rule by looking at every point: O(N²), the oracle of the tests.
 pub fn select_brute_force(px: &[f64], py: &[f64], h: &[f64], rule: &SelectionRule) -> NeighbourList {
-    let mut list = NeighbourList::default();
-    list.resize(h.len());
+    let mut list = NeighbourList { empty_sectors: vec![0; h.len()], ..Default::default() };
     let mut cand = Vec::new();
-    for i in 0..h.len() {
-        cand.clear();
-        let r = rule.search_factor * h[i];
-        for j in 0..px.len() {
-            let d2 = (px[j] - px[i]).powi(2) + (py[j] - py[i]).powi(2);
-            if j != i && d2 <= r * r {
-                cand.push((d2, j as u32));
+    let mut out = [0u32; MAX_NEIGHBOURS];
+    for mut block in list.index.refill(h.len()).collect::<Vec<_>>() {
+        for k in 0..block.len() {
+            let i = block.start + k;
+            cand.clear();
+            let r = rule.search_factor * h[i];
+            for j in 0..px.len() {
+                let d2 = (px[j] - px[i]).powi(2) + (py[j] - py[i]).powi(2);
+                if j != i && d2 <= r * r {
+                    cand.push((d2, j as u32));
+                }
             }
+            let (count, empty, _) = select_from(&mut cand, px[i], py[i], h[i], rule, px, py, &mut out);
+            list.empty_sectors[i] = empty;
+            block.set(k, &out[..count as usize]);
         }
-        let out = &mut list.index[i * MAX_NEIGHBOURS..(i + 1) * MAX_NEIGHBOURS];
-        let (count, empty, _) = select_from(&mut cand, px[i], py[i], h[i], rule, px, py, out);
-        (list.count[i], list.empty_sectors[i]) = (count, empty);
     }
     list
 }
@@ -369,10 +373,8 @@ mod tests {
         let mut list = NeighbourList::default();
         select(&mut grid, &x, &y, &h, &RULE, &mut list);
         let oracle = select_brute_force(&x, &y, &h, &RULE);
-        assert_eq!(list.count, oracle.count);
-        assert_eq!(list.index, oracle.index);
+        assert!(list.index == oracle.index);
         assert_eq!(list.empty_sectors, oracle.empty_sectors);
-        assert_eq!(list.clip, oracle.clip);
     }
 
     #[test]
@@ -380,12 +382,12 @@ mod tests {
         let (x, y, h) = lattice(9, 0.0, 0);
         let list = select_brute_force(&x, &y, &h, &RULE);
         let centre = 4 * 9 + 4;
-        assert_eq!(list.count[centre], 12);
+        assert_eq!(list.of(centre).len(), 12);
         assert_eq!(list.empty_sectors[centre], 0);
         // A point on the left edge has exactly its three left sectors (3, 4, 5) empty.
         let edge = 4 * 9;
         assert_eq!(list.empty_sectors[edge], 0b0011_1000);
-        assert!(list.count[edge] >= 9);
+        assert!(list.of(edge).len() >= 9);
     }
 
     #[test]

@@ -16,6 +16,7 @@
 //! dividing through a vanishing determinant.
 
 use crate::neighbours::{NeighbourList, MAX_NEIGHBOURS};
+use crate::ragged::{Ragged, BLOCK};
 use rayon::prelude::*;
 
 /// Smallest accepted ratio λ_min/λ_max of the moment matrix.
@@ -70,51 +71,49 @@ pub fn inverse(m: &[f64; 3]) -> ([f64; 3], bool) {
     ([ex * ex / hi, ex * ey / hi, ey * ey / hi], true)
 }
 
-/// The least-squares coefficients ψ of every stencil slot.
+/// The least-squares coefficients ψ = (ψ_x, ψ_y) of every stencil slot, in the
+/// neighbour lists' order.
 #[derive(Clone, Debug, Default)]
 pub struct Stencils {
-    pub psi_x: Vec<f64>,
-    pub psi_y: Vec<f64>,
+    pub psi: Ragged<[f64; 2]>,
     /// Particles whose moment matrix needed the pseudo-inverse.
     pub degenerate: Vec<bool>,
 }
 
 impl Stencils {
-    /// Coefficients for the `list.count.len()` real particles over points (px, py).
+    /// Coefficients for the `list.len()` real particles over points (px, py).
     pub fn build(&mut self, list: &NeighbourList, px: &[f64], py: &[f64]) {
-        let n = list.count.len();
-        self.psi_x.resize(n * MAX_NEIGHBOURS, 0.0);
-        self.psi_y.resize(n * MAX_NEIGHBOURS, 0.0);
+        let n = list.len();
         self.degenerate.resize(n, false);
-        self.psi_x
-            .par_chunks_mut(MAX_NEIGHBOURS)
-            .zip(self.psi_y.par_chunks_mut(MAX_NEIGHBOURS))
-            .zip(self.degenerate.par_iter_mut())
-            .enumerate()
-            .for_each(|(i, ((sx, sy), deg))| {
-                let nb = list.of(i);
-                let off = |j: u32| (px[j as usize] - px[i], py[j as usize] - py[i]);
-                let m = moment_matrix(nb.iter().map(|&j| off(j)));
-                let (inv, pseudo) = inverse(&m);
-                *deg = pseudo;
-                for (k, &j) in nb.iter().enumerate() {
-                    let (dx, dy) = off(j);
-                    let w = 1.0 / (dx * dx + dy * dy);
-                    sx[k] = w * (inv[0] * dx + inv[1] * dy);
-                    sy[k] = w * (inv[1] * dx + inv[2] * dy);
+        self.psi.refill(n).zip(self.degenerate.par_chunks_mut(BLOCK)).for_each_init(
+            || [[0.0; 2]; MAX_NEIGHBOURS],
+            |psi, (mut block, degenerate)| {
+                for (k, degenerate) in degenerate.iter_mut().enumerate() {
+                    let i = block.start + k;
+                    let nb = list.of(i);
+                    let off = |j: u32| (px[j as usize] - px[i], py[j as usize] - py[i]);
+                    let m = moment_matrix(nb.iter().map(|&j| off(j)));
+                    let (inv, pseudo) = inverse(&m);
+                    *degenerate = pseudo;
+                    for (s, &j) in psi.iter_mut().zip(nb) {
+                        let (dx, dy) = off(j);
+                        let w = 1.0 / (dx * dx + dy * dy);
+                        *s = [w * (inv[0] * dx + inv[1] * dy), w * (inv[1] * dx + inv[2] * dy)];
+                    }
+                    block.set(k, &psi[..nb.len()]);
                 }
-            });
+            },
+        );
     }
 
     /// `∇f` at real particle `i` from the values `f` at all points.
     #[inline]
     pub fn gradient(&self, list: &NeighbourList, i: usize, f: &[f64]) -> (f64, f64) {
-        let base = i * MAX_NEIGHBOURS;
         let (mut gx, mut gy) = (0.0, 0.0);
-        for (k, &j) in list.of(i).iter().enumerate() {
+        for (&j, &[sx, sy]) in list.of(i).iter().zip(self.psi.of(i)) {
             let df = f[j as usize] - f[i];
-            gx += self.psi_x[base + k] * df;
-            gy += self.psi_y[base + k] * df;
+            gx += sx * df;
+            gy += sy * df;
         }
         (gx, gy)
     }

@@ -63,10 +63,10 @@ impl VacuumPoints {
         self.owner.is_empty()
     }
 
-    /// Finds the surface particles of the first `list.count.len()` points (the real
+    /// Finds the surface particles of the first `list.len()` points (the real
     /// particles; the rest of `px, py` are images) and places their vacuum points.
     pub fn find(&mut self, list: &NeighbourList, px: &[f64], py: &[f64]) {
-        let n = list.count.len();
+        let n = list.len();
         self.offset.resize(n, (f64::NAN, f64::NAN));
         self.offset
             .par_iter_mut()
