@@ -296,8 +296,9 @@ struct Workspace {
     rates1: Rates,
     radius: Vec<f64>,
     saved: Particles,
-    /// A third state, so that the corrector needs no allocation.
-    spare: Particles,
+    /// The predicted velocities (m/s), all the corrector takes from the predicted state.
+    predicted_vx: Vec<f64>,
+    predicted_vy: Vec<f64>,
     /// Positions and spacings the neighbours and cells were last built for.
     built: (Vec<f64>, Vec<f64>, Vec<f64>),
     settings_min_pressure: Vec<f64>,
@@ -911,7 +912,8 @@ impl Simulation {
         self.remember_electron_state();
         // Predictor.
         self.work.saved.clone_from(&self.particles);
-        advance(&mut self.particles, &self.work.saved, &self.work.saved, &[&self.work.rates0], &self.work.gas, dt);
+        let w = &self.work;
+        advance(&mut self.particles, &w.saved, (&w.saved.vx, &w.saved.vy), &[&w.rates0], &w.gas, dt);
         relax_stress(&mut self.particles, &self.work.saved, &self.materials, dt);
         grow_cracks(&mut self.particles, &self.work.saved, &self.materials, dt);
         // A particle at the axis or a wall may step across it (see `timestep`).
@@ -921,19 +923,14 @@ impl Simulation {
         self.evaluate(true, self.time + dt, team);
         let start = Instant::now();
         // Corrector: Heun's mean of the two rates, from the saved start.
-        let predicted = std::mem::replace(&mut self.particles, std::mem::take(&mut self.work.spare));
-        self.particles.clone_from(&self.work.saved);
-        advance(
-            &mut self.particles,
-            &self.work.saved,
-            &predicted,
-            &[&self.work.rates0, &self.work.rates1],
-            &self.work.gas,
-            dt,
-        );
-        relax_stress(&mut self.particles, &self.work.saved, &self.materials, dt);
-        grow_cracks(&mut self.particles, &self.work.saved, &self.materials, dt);
-        self.work.spare = std::mem::replace(&mut self.work.saved, predicted);
+        let w = &mut self.work;
+        w.predicted_vx.clone_from(&self.particles.vx);
+        w.predicted_vy.clone_from(&self.particles.vy);
+        self.particles.clone_from(&w.saved);
+        let ends = (&w.predicted_vx[..], &w.predicted_vy[..]);
+        advance(&mut self.particles, &w.saved, ends, &[&w.rates0, &w.rates1], &w.gas, dt);
+        relax_stress(&mut self.particles, &w.saved, &self.materials, dt);
+        grow_cracks(&mut self.particles, &w.saved, &self.materials, dt);
         if self.mhd.is_some() {
             // Exactly: the same sum at any thread count and any ranks.
             let w = &mut self.work;
@@ -1637,7 +1634,7 @@ fn dual_energy(from_total: f64, from_internal: f64, kinetic: f64) -> f64 {
 }
 
 /// `out = start + dt · rate`, the rate being the mean of the given stages' rates; the
-/// positions move with the mean of the velocities at the start and at `end`.
+/// positions move with the mean of the velocities at the start and at `end` (vx, vy; m/s).
 ///
 /// Energy: the specific total energy is advanced by the face work and the internal
 /// energy is the total less the new kinetic energy, so the sum over particles is
@@ -1654,13 +1651,14 @@ fn dual_energy(from_total: f64, from_internal: f64, kinetic: f64) -> f64 {
 /// 0.1 % of volume into 0.1 GPa, more than the geometry of a free surface's vacuum
 /// points can be trusted with: a cell cut by them follows the points, not the flow
 /// (a Taylor anvil's foot went to −30 GPa at 8 % below ρ0 from that alone).
-fn advance(out: &mut Particles, start: &Particles, end: &Particles, stages: &[&Rates], gas: &[bool], dt: f64) {
+fn advance(out: &mut Particles, start: &Particles, end: (&[f64], &[f64]), stages: &[&Rates], gas: &[bool], dt: f64) {
+    let (end_vx, end_vy) = end;
     let w = 1.0 / stages.len() as f64;
     (&mut out.x, &mut out.y, &mut out.vx, &mut out.vy, &mut out.e, &mut out.rho).into_par_iter().enumerate().for_each(
         |(i, (x, y, vx, vy, e, rho))| {
             let rate = |f: fn(&Rates) -> &Vec<f64>| w * stages.iter().map(|r| f(r)[i]).sum::<f64>();
-            *x = start.x[i] + dt * 0.5 * (start.vx[i] + end.vx[i]);
-            *y = start.y[i] + dt * 0.5 * (start.vy[i] + end.vy[i]);
+            *x = start.x[i] + dt * 0.5 * (start.vx[i] + end_vx[i]);
+            *y = start.y[i] + dt * 0.5 * (start.vy[i] + end_vy[i]);
             *vx = start.vx[i] + dt * rate(|r| &r.ax);
             *vy = start.vy[i] + dt * rate(|r| &r.ay);
             let kinetic = |u: f64, v: f64| 0.5 * (u * u + v * v);
