@@ -567,7 +567,12 @@ pub fn run_with(
     let ranks = crew.piece().map_or(1, |(_, n)| n);
     // The leader's own phases: a distributed run's whole cloud was gathered, not stepped.
     let phase_seconds = sim.times;
-    let sim = whole.into_owned();
+    // On one machine the whole cloud is the simulation itself, not a copy of it.
+    let gathered = match whole {
+        std::borrow::Cow::Owned(whole) => Some(whole),
+        std::borrow::Cow::Borrowed(_) => None,
+    };
+    let sim = gathered.unwrap_or(sim);
     atomic::write(&dir.join("diagnostics.csv"), w.csv.as_bytes())?;
     conservation_plot(dir, &w.csv)?;
     if let Some(track) = &w.radius {
