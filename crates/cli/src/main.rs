@@ -70,7 +70,7 @@ enum Command {
     },
     /// List the material library, or print one material with every parameter, unit and source.
     Materials { name: Option<String> },
-    /// Particle-steps per second on the spherical Sedov problem.
+    /// Particle-steps per second, peak memory and time per phase on Sedov and the Taylor anvil.
     Bench {
         /// Particle counts to measure.
         #[arg(long, value_delimiter = ',', default_value = "10000,100000")]
@@ -78,8 +78,9 @@ enum Command {
         /// Steps per measurement.
         #[arg(long, default_value_t = 20)]
         steps: u64,
-        /// Problems to measure: `sedov` (gas dynamics, spherical in RZ) and `taylor`
-        /// (solids: the copper Taylor anvil, RZ).
+        /// Problems to measure: `sedov` (gas dynamics, spherical in RZ), `sedov-planar`
+        /// (gas dynamics, cylindrical in planar x, y) and `taylor` (solids: the copper
+        /// Taylor anvil, RZ).
         #[arg(long, value_delimiter = ',', default_value = "sedov,taylor")]
         problems: Vec<hefp::bench::Problem>,
         /// Thread counts to measure.
