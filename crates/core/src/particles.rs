@@ -19,6 +19,7 @@
 //! copying, removal and reordering, so a new field (stress, crack volume, B_φ, T_e, …)
 //! is added to the struct and to that list and nothing else.
 
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -135,7 +136,7 @@ macro_rules! scalar_fields {
             }
 
             fn clone_scalars_from(&mut self, src: &Particles) {
-                $(self.$f.clone_from(&src.$f);)*
+                $(copy_in_parallel(&mut self.$f, &src.$f);)*
             }
 
             /// Puts the particles in the order `order` (a permutation of the indices).
@@ -189,6 +190,16 @@ scalar_fields!(
     e_radiation,
 );
 
+/// `dst = src`, reusing `dst`'s array, copied by chunks in parallel: one thread's
+/// memory copy of the state (the step makes two) held back two threads' stepping.
+fn copy_in_parallel<T: Copy + Send + Sync>(dst: &mut Vec<T>, src: &[T]) {
+    const CHUNK: usize = 1 << 14;
+    dst.truncate(src.len());
+    let kept = dst.len();
+    dst.extend_from_slice(&src[kept..]);
+    dst[..kept].par_chunks_mut(CHUNK).zip(src[..kept].par_chunks(CHUNK)).for_each(|(d, s)| d.copy_from_slice(s));
+}
+
 /// Field by field, so that `clone_from` reuses the arrays it overwrites (the step
 /// copies the whole state twice).
 impl Clone for Particles {
@@ -199,11 +210,11 @@ impl Clone for Particles {
     }
 
     fn clone_from(&mut self, src: &Self) {
-        self.id.clone_from(&src.id);
-        self.material.clone_from(&src.material);
-        self.body.clone_from(&src.body);
-        self.order.clone_from(&src.order);
-        self.halo.clone_from(&src.halo);
+        copy_in_parallel(&mut self.id, &src.id);
+        copy_in_parallel(&mut self.material, &src.material);
+        copy_in_parallel(&mut self.body, &src.body);
+        copy_in_parallel(&mut self.order, &src.order);
+        copy_in_parallel(&mut self.halo, &src.halo);
         self.clone_scalars_from(src);
         self.next_id = src.next_id;
     }
