@@ -75,6 +75,16 @@ pub struct Cells {
     faces: Ragged<Face>,
     /// Scratch for [`Cells::share_faces`].
     cut: Ragged<Face>,
+    recut: Recut,
+}
+
+/// The cells cut again in [`Cells::build`]: their clip lists, faces, and area, volume
+/// and centroid.
+#[derive(Clone, Debug, Default)]
+struct Recut {
+    clips: Ragged<u32>,
+    faces: Ragged<Face>,
+    measures: Vec<[f64; 4]>,
 }
 
 #[derive(Clone, Copy)]
@@ -439,7 +449,6 @@ impl Cells {
                     }
                 },
             );
-        let (mut poly, mut scratch, mut faces) = (Vec::new(), Vec::new(), [Face::default(); MAX_FACES]);
         for _pass in 0..3 {
             let this = &*self;
             let lst = &*list;
@@ -460,28 +469,47 @@ impl Cells {
             }
             missing.sort_unstable();
             missing.dedup();
-            let mut clips = [0u32; MAX_CLIP];
-            for &(j, i) in &missing {
-                let j = j as usize;
-                let c = list.clip_of(j).len();
-                clips[..c].copy_from_slice(list.clip_of(j));
-                let slot = c.min(MAX_CLIP - 1);
-                clips[slot] = i;
-                list.clip.replace(j, &clips[..slot + 1]);
-            }
-            let mut last = u32::MAX;
-            for &(j, _) in &missing {
-                if j == last {
-                    continue;
+            // Each cell is cut again on its own (a third of a square lattice's cells
+            // are, for round-off diagonals), its clip list taking the points that found
+            // it (a full list's last slot takes them in turn); in parallel into the
+            // scratch, then put in its place.
+            let mut again: Vec<usize> = missing.iter().map(|&(j, _)| j as usize).collect();
+            again.dedup();
+            let Recut { clips, faces: cut, measures } = &mut self.recut;
+            let lst = &*list;
+            clips.refill(again.len()).for_each(|mut block| {
+                for k in 0..block.len() {
+                    let j = again[block.start + k];
+                    let found = &missing[missing.partition_point(|&(m, _)| (m as usize) < j)..];
+                    let mut clip = [0u32; MAX_CLIP];
+                    let mut c = lst.clip_of(j).len();
+                    clip[..c].copy_from_slice(lst.clip_of(j));
+                    for &(_, i) in found.iter().take_while(|&&(m, _)| m as usize == j) {
+                        let slot = c.min(MAX_CLIP - 1);
+                        clip[slot] = i;
+                        c = slot + 1;
+                    }
+                    block.set(k, &clip[..c]);
                 }
-                last = j;
-                let j = j as usize;
-                let mut count = 0;
-                let out = (&mut self.area[j], &mut self.volume[j], &mut count, &mut faces);
-                let centroid = (&mut self.centroid_x[j], &mut self.centroid_y[j]);
-                outline(j, list, pts, h[j], &mut poly, &mut scratch);
-                measure(j, &poly, pts, axisymmetric, out, centroid);
-                self.faces.replace(j, &faces[..count as usize]);
+            });
+            list.clip.replace_from(&again, clips);
+            measures.resize(again.len(), [0.0; 4]);
+            let lst = &*list;
+            cut.refill(again.len()).zip(measures.par_chunks_mut(BLOCK)).for_each_init(
+                || (Vec::with_capacity(MAX_VERTICES), Vec::with_capacity(MAX_VERTICES), [Face::default(); MAX_FACES]),
+                |(poly, scratch, faces), (mut block, measures)| {
+                    for (k, [area, volume, cx, cy]) in measures.iter_mut().enumerate() {
+                        let j = again[block.start + k];
+                        let mut count = 0;
+                        outline(j, lst, pts, h[j], poly, scratch);
+                        measure(j, poly, pts, axisymmetric, (area, volume, &mut count, faces), (cx, cy));
+                        block.set(k, &faces[..count as usize]);
+                    }
+                },
+            );
+            self.faces.replace_from(&again, cut);
+            for (&j, m) in again.iter().zip(measures.iter()) {
+                [self.area[j], self.volume[j], self.centroid_x[j], self.centroid_y[j]] = *m;
             }
         }
         self.share_faces(axisymmetric);

@@ -114,14 +114,18 @@ impl<T: Copy + Send + Sync> Ragged<T> {
             .map(|(b, ((entries, first), count))| BlockMut { start: b * BLOCK, entries, first, count })
     }
 
-    /// Replaces the list of particle `i`. The new list goes to the end of its block and
-    /// the old one's entries stay unused until the block is refilled.
-    pub fn replace(&mut self, i: usize, list: &[T]) {
-        let block = &mut self.blocks[i / BLOCK];
-        self.first[i] = block.len() as u32;
-        self.count[i] = list.len() as u32;
-        block.reserve_exact(list.len());
-        block.extend_from_slice(list);
+    /// Replaces the lists of the particles `which` (ascending) by `lists.of(0)`,
+    /// `lists.of(1)`, …, block by block in parallel. The new lists go to the end of their
+    /// blocks and the old ones' entries stay unused until the block is refilled.
+    pub fn replace_from(&mut self, which: &[usize], lists: &Ragged<T>) {
+        self.blocks_mut().for_each(|mut block| {
+            let lo = which.partition_point(|&i| i < block.start);
+            let hi = which.partition_point(|&i| i < block.start + block.len());
+            block.entries.reserve_exact((lo..hi).map(|m| lists.of(m).len()).sum());
+            for (m, &i) in which.iter().enumerate().take(hi).skip(lo) {
+                block.set(i - block.start, lists.of(m));
+            }
+        });
     }
 
     /// The same lists as `other`, reusing this store's arrays.
@@ -177,12 +181,17 @@ mod tests {
     }
 
     #[test]
-    fn a_replaced_list_is_found_and_its_neighbours_are_untouched() {
+    fn replaced_lists_are_found_and_their_neighbours_are_untouched() {
         let mut r = filled(600);
         let before = r.clone();
-        r.replace(300, &[1, 2, 3, 4, 5, 6, 7, 8, 9]);
-        assert_eq!(r.of(300), &[1, 2, 3, 4, 5, 6, 7, 8, 9]);
-        assert!((0..600).filter(|&i| i != 300).all(|i| r.of(i) == before.of(i)));
+        let mut lists = Ragged::default();
+        lists.refill(3).for_each(|mut b| (0..b.len()).for_each(|k| b.set(k, &vec![k as u32; 9 + k])));
+        let which = [3, 300, 301];
+        r.replace_from(&which, &lists);
+        for (k, &i) in which.iter().enumerate() {
+            assert_eq!(r.of(i), &vec![k as u32; 9 + k][..]);
+        }
+        assert!((0..600).filter(|i| !which.contains(i)).all(|i| r.of(i) == before.of(i)));
         assert!(r != before);
         let mut copy = Ragged::default();
         copy.copy_from(&r);
