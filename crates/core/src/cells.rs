@@ -457,9 +457,10 @@ impl Cells {
                 .flat_map_iter(|i| {
                     this.faces_of(i).iter().filter_map(move |f| {
                         let j = f.neighbour as usize;
+                        // The clip list first: it is short and holds most faces' points.
                         let seen = j >= n
-                            || this.faces_of(j).iter().any(|g| g.neighbour as usize == i)
-                            || lst.clip_of(j).contains(&(i as u32));
+                            || lst.clip_of(j).contains(&(i as u32))
+                            || this.faces_of(j).iter().any(|g| g.neighbour as usize == i);
                         (!seen).then_some((j as u32, i as u32))
                     })
                 })
