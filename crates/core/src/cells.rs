@@ -75,6 +75,7 @@ pub struct Cells {
     faces: Ragged<Face>,
     /// Scratch for [`Cells::share_faces`].
     cut: Ragged<Face>,
+    /// Scratch for the cells [`Cells::build`] cuts again.
     recut: Recut,
 }
 

@@ -48,11 +48,6 @@ impl<T: Copy> BlockMut<'_, T> {
         self.entries.extend_from_slice(list);
     }
 
-    pub fn get(&self, k: usize) -> &[T] {
-        let a = self.first[k] as usize;
-        &self.entries[a..a + self.count[k] as usize]
-    }
-
     pub fn get_mut(&mut self, k: usize) -> &mut [T] {
         let a = self.first[k] as usize;
         &mut self.entries[a..a + self.count[k] as usize]
@@ -87,11 +82,6 @@ impl<T: Copy + Send + Sync> Ragged<T> {
     pub fn of(&self, i: usize) -> &[T] {
         let a = self.first[i] as usize;
         &self.blocks[i / BLOCK][a..a + self.count[i] as usize]
-    }
-
-    /// The length of every list.
-    pub fn counts(&self) -> &[u32] {
-        &self.count
     }
 
     /// Every block of `n` emptied lists, to be set in order, in parallel.
@@ -141,7 +131,8 @@ impl<T: Copy + Send + Sync> Ragged<T> {
     }
 
     /// Bytes the store holds (its arrays' capacities).
-    pub fn bytes(&self) -> usize {
+    #[cfg(test)]
+    fn bytes(&self) -> usize {
         let entries: usize = self.blocks.iter().map(Vec::capacity).sum();
         entries * std::mem::size_of::<T>() + 4 * (self.count.capacity() + self.first.capacity())
     }
