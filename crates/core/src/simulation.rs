@@ -914,8 +914,8 @@ impl Simulation {
         self.work.saved.clone_from(&self.particles);
         let w = &self.work;
         advance(&mut self.particles, &w.saved, (&w.saved.vx, &w.saved.vy), &[&w.rates0], &w.gas, dt);
-        relax_stress(&mut self.particles, &self.work.saved, &self.materials, dt);
-        grow_cracks(&mut self.particles, &self.work.saved, &self.materials, dt);
+        relax_stress(&mut self.particles, &w.saved, &self.materials, dt);
+        grow_cracks(&mut self.particles, &w.saved, &self.materials, dt);
         // A particle at the axis or a wall may step across it (see `timestep`).
         let p = &mut self.particles;
         self.domain.reflect(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
