@@ -10,7 +10,12 @@
 //!   that their cells together are close to the parent's and the neighbours' cells
 //!   barely change
 //!   (as in moving-mesh codes, e.g. AREPO); the cell-centroid regularisation then moves
-//!   them apart over the next steps.
+//!   them apart over the next steps. A solid particle whose own volume `m/ρ` fills less
+//!   than `1/split_ratio` of its cell is not split: its cell has grown because it flies
+//!   apart from its neighbours (a fragment, a jet's particulate), not because its
+//!   material stretched, and its halves would carry the cell's faces on a fraction of
+//!   its mass (a shaped charge's jet particle split to a ninth of its mass in a cell 250
+//!   times its volume took 50 km/s in two steps).
 //! - **Merging** where particles crowd: two particles of the same body closer than
 //!   `merge_fraction` times the smaller spacing, and still approaching, become one at their centre of mass, with
 //!   the summed mass and momentum; the kinetic energy lost in the merge goes into internal
@@ -140,11 +145,21 @@ fn stretch_direction(p: &Particles, list: &NeighbourList, i: usize) -> (f64, f64
     (angle.cos(), angle.sin())
 }
 
+/// Whether a solid particle of own volume `own` (m/ρ) in a cell of volume `cell` is a
+/// fragment, not split however far its neighbours are: it fills less than
+/// `1/split_ratio` of its cell.
+fn is_fragment(own: f64, cell: f64, split_ratio: f64) -> bool {
+    own * split_ratio < cell
+}
+
 /// One pass of merging, removal and splitting. `gas` marks the particles that are a gas;
 /// `list` holds the stencils of the step
 /// just taken (indices ≥ `p.len()` are boundary points and are skipped);
 /// `fraction_behind(i, h_i, ex, ey)` is the part of particle i's cell behind the line
 /// through it normal to `e` ([`crate::cells::fraction_behind`]).
+///
+/// `cell_volume` holds the particles' cell volumes (m³; m² planar), `gas` which have
+/// their density from them.
 ///
 /// Particles split only where none merged, in the whole cloud: `merged_anywhere` says
 /// whether any did, given whether one here did (a distributed run's ranks agree on
@@ -157,6 +172,7 @@ pub fn maintain(
     rules: &CloudRules,
     counts: &mut CloudCounts,
     gas: &[bool],
+    cell_volume: &[f64],
     fraction_behind: impl Fn(usize, f64, f64, f64) -> f64,
     merged_anywhere: &mut dyn FnMut(bool) -> bool,
     born: &mut Vec<(u64, u64)>,
@@ -223,8 +239,12 @@ pub fn maintain(
         p.retain(&remove);
     }
     if rules.split_ratio > 0.0 && !merged_anywhere(changed) {
+        // Nothing merged, so the indices are still the cells'.
+        let fragment = |p: &Particles, i: usize| {
+            !gas[i] && cell_volume.get(i).is_some_and(|&v| is_fragment(p.mass[i] / p.rho[i], v, rules.split_ratio))
+        };
         for i in 0..p.len() {
-            if p.h[i] > rules.split_ratio * p.h0[i] {
+            if p.h[i] > rules.split_ratio * p.h0[i] && !fragment(p, i) {
                 let (ex, ey) = stretch_direction(p, list, i);
                 let d = SPLIT_SEPARATION * p.h[i];
                 let [a, b] = split(p.get(i), ex, ey, fraction_behind(i, p.h[i], ex, ey), d);
@@ -275,6 +295,16 @@ mod tests {
         for k in 0..5 {
             assert!((before[k] - after[k]).abs() <= 1e-14 * before[k].abs().max(1.0), "total {k}");
         }
+    }
+
+    #[test]
+    fn a_solid_that_fills_less_than_its_share_of_its_cell_is_a_fragment() {
+        // Stretched twice along one direction, a continuum's own volume is still its
+        // cell's; a particle flown apart from its neighbours fills a fraction of it.
+        assert!(!is_fragment(1.0, 1.02, 2.0));
+        assert!(!is_fragment(1.0, 1.99, 2.0));
+        assert!(is_fragment(1.0, 2.01, 2.0));
+        assert!(is_fragment(2.7e-9, 2.3e-7, 2.0));
     }
 
     #[test]

@@ -985,6 +985,7 @@ impl Simulation {
             &self.numerics.cloud,
             &mut self.cloud_counts,
             &w.gas,
+            &w.cells.volume,
             behind,
             &mut |merged| team.any_rank(merged),
             &mut born,
