@@ -515,8 +515,16 @@ fn sort(p: &mut Particles) {
     p.permute(&order);
 }
 
-const LIMITS: [Limit; 7] =
-    [Limit::Courant, Limit::Volume, Limit::Energy, Limit::Side, Limit::Growth, Limit::Drive, Limit::Output];
+const LIMITS: [Limit; 8] = [
+    Limit::Courant,
+    Limit::Volume,
+    Limit::Energy,
+    Limit::Side,
+    Limit::Growth,
+    Limit::Drive,
+    Limit::Output,
+    Limit::Retried,
+];
 
 impl Team for Ranks {
     fn bounds(&mut self, b: [f64; 4]) -> [f64; 4] {

@@ -530,13 +530,21 @@ pub fn run_with(
         }
         let frac = sim.time / plan.end_time;
         let rate = (sim.step - steps0) as f64 / stepping.elapsed().as_secs_f64().max(1e-9);
+        // Where one particle holds the step back, say which: a step that collapses
+        // names its cause.
+        let limit = match report.limiting {
+            Some((id, material, [x, y])) => {
+                format!(
+                    "{}: particle {id}, {}, at ({x:.4e}, {y:.4e}) m",
+                    report.dt.limit.name(),
+                    sim.materials[material as usize].name
+                )
+            }
+            _ => report.dt.limit.name().to_string(),
+        };
         let msg = format!(
-            "t = {:.4e} s, {:.1} steps/s, dt = {:.3e} s ({}), N = {}",
-            sim.time,
-            rate,
-            report.dt.dt,
-            report.dt.limit.name(),
-            tally.particles
+            "t = {:.4e} s, {:.1} steps/s, dt = {:.3e} s ({limit}), N = {}",
+            sim.time, rate, report.dt.dt, tally.particles
         );
         if tty {
             bar.set_position((1000.0 * frac) as u64);

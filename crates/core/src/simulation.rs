@@ -190,6 +190,9 @@ pub struct StepReport {
     pub step: u64,
     pub time: f64,
     pub dt: Choice,
+    /// The particle whose own limit set the step, as it was at the step's start:
+    /// its id, material index and position (m).
+    pub limiting: Option<(u64, u16, [f64; 2])>,
 }
 
 /// A run that went wrong, with what is needed to find out why.
@@ -908,29 +911,46 @@ impl Simulation {
             }
         }
         self.check_step(choice)?;
-        let dt = choice.dt;
+        let limiting = choice.particle.map(|i| {
+            let p = &self.particles;
+            (p.id[i], p.material[i], [p.x[i], p.y[i]])
+        });
         self.remember_electron_state();
-        // Predictor.
         self.work.saved.clone_from(&self.particles);
-        let w = &self.work;
-        advance(&mut self.particles, &w.saved, (&w.saved.vx, &w.saved.vy), &[&w.rates0], &w.gas, dt);
-        relax_stress(&mut self.particles, &w.saved, &self.materials, dt);
-        grow_cracks(&mut self.particles, &w.saved, &self.materials, dt);
-        // A particle at the axis or a wall may step across it (see `timestep`).
-        let p = &mut self.particles;
-        self.domain.reflect(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
-        lap(&mut self.times.integrate, start);
-        self.evaluate(true, self.time + dt, team);
+        let (mut retries, mut start) = (0, start);
+        let dt = loop {
+            let dt = choice.dt;
+            // Predictor.
+            let w = &self.work;
+            advance(&mut self.particles, &w.saved, (&w.saved.vx, &w.saved.vy), &[&w.rates0], &w.gas, dt);
+            relax_stress(&mut self.particles, &w.saved, &self.materials, dt);
+            grow_cracks(&mut self.particles, &w.saved, &self.materials, dt);
+            // A particle at the axis or a wall may step across it (see `timestep`).
+            let p = &mut self.particles;
+            self.domain.reflect(&mut p.x, &mut p.y, &mut p.vx, &mut p.vy);
+            lap(&mut self.times.integrate, start);
+            self.evaluate(true, self.time + dt, team);
+            start = Instant::now();
+            // Corrector: Heun's mean of the two rates, from the saved start.
+            let w = &mut self.work;
+            w.predicted_vx.clone_from(&self.particles.vx);
+            w.predicted_vy.clone_from(&self.particles.vy);
+            self.particles.clone_from(&w.saved);
+            let ends = (&w.predicted_vx[..], &w.predicted_vy[..]);
+            advance(&mut self.particles, &w.saved, ends, &[&w.rates0, &w.rates1], &w.gas, dt);
+            relax_stress(&mut self.particles, &w.saved, &self.materials, dt);
+            grow_cracks(&mut self.particles, &w.saved, &self.materials, dt);
+            lap(&mut self.times.integrate, start);
+            let crushed = retries < timestep::RETRIES && self.crushed_solid();
+            if !team.any_rank(crushed) {
+                break dt;
+            }
+            retries += 1;
+            choice = Choice { dt: 0.25 * dt, limit: Limit::Retried, particle: choice.particle };
+            self.particles.clone_from(&self.work.saved);
+            start = Instant::now();
+        };
         let start = Instant::now();
-        // Corrector: Heun's mean of the two rates, from the saved start.
-        let w = &mut self.work;
-        w.predicted_vx.clone_from(&self.particles.vx);
-        w.predicted_vy.clone_from(&self.particles.vy);
-        self.particles.clone_from(&w.saved);
-        let ends = (&w.predicted_vx[..], &w.predicted_vy[..]);
-        advance(&mut self.particles, &w.saved, ends, &[&w.rates0, &w.rates1], &w.gas, dt);
-        relax_stress(&mut self.particles, &w.saved, &self.materials, dt);
-        grow_cracks(&mut self.particles, &w.saved, &self.materials, dt);
         if self.mhd.is_some() {
             // Exactly: the same sum at any thread count and any ranks.
             let w = &mut self.work;
@@ -1005,7 +1025,7 @@ impl Simulation {
         if changed {
             self.rebuild();
         }
-        Ok(StepReport { step: self.step, time: self.time, dt: choice })
+        Ok(StepReport { step: self.step, time: self.time, dt: choice, limiting })
     }
 
     /// Resistive MHD: the field diffuses over the step on the cells at its end
@@ -1480,6 +1500,17 @@ impl Simulation {
             });
         }
         Ok(())
+    }
+
+    /// Whether the step just taken changed a solid particle's own volume by more than
+    /// [`timestep::RETRY_VOLUME_FACTOR`], or through zero, from the saved start.
+    fn crushed_solid(&self) -> bool {
+        let (p, start, gas) = (&self.particles, &self.work.saved, &self.work.gas);
+        let f = timestep::RETRY_VOLUME_FACTOR;
+        (0..p.len()).into_par_iter().any(|i| {
+            let ratio = p.rho[i] / start.rho[i];
+            !gas[i] && !p.halo[i] && !(ratio > 1.0 / f && ratio < f)
+        })
     }
 
     /// First particle (lowest index) with a non-finite or non-physical value.

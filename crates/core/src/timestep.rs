@@ -24,6 +24,12 @@
 //!   at rest has no volume rate to limit its step by (a pinch's surface at 50 particles
 //!   across R0 was crushed to a negative energy in its second step, with C alone);
 //! - growth: `Δt ≤ g Δt_prev`, so that the step rises smoothly after a collapse;
+//! - retried: the limits above are read from the rates at the step's start; where the
+//!   step then changes a solid particle's own volume by more than a factor
+//!   [`RETRY_VOLUME_FACTOR`] (two bodies meeting within the step: a shaped charge's
+//!   copper spray at 1 % of its density striking the plate went through zero volume in
+//!   one Courant step), the step is taken again from its start with a quarter of its
+//!   length, up to [`RETRIES`] times;
 //! - the next stop (an output time or the end time), which the step lands on exactly.
 //! Strength, magnetic and diffusion limits join this list with their physics.
 
@@ -42,7 +48,13 @@ pub enum Limit {
     Growth,
     Drive,
     Output,
+    Retried,
 }
+
+/// A step that changes a solid's own volume by more than this factor is taken again.
+pub const RETRY_VOLUME_FACTOR: f64 = 2.0;
+/// How many times a step is shortened, by a factor 4 each, before the run stops.
+pub const RETRIES: usize = 6;
 
 impl Limit {
     pub fn name(self) -> &'static str {
@@ -54,6 +66,7 @@ impl Limit {
             Limit::Growth => "growth",
             Limit::Drive => "drive",
             Limit::Output => "output",
+            Limit::Retried => "retried",
         }
     }
 }
