@@ -1509,7 +1509,7 @@ impl Simulation {
         let f = timestep::RETRY_VOLUME_FACTOR;
         (0..p.len()).into_par_iter().any(|i| {
             let ratio = p.rho[i] / start.rho[i];
-            !gas[i] && !p.halo[i] && !(ratio > 1.0 / f && ratio < f)
+            !gas[i] && !p.halo[i] && !(1.0 / f..f).contains(&ratio)
         })
     }
 
