@@ -540,7 +540,7 @@ pub fn run_with(
                     sim.materials[material as usize].name
                 )
             }
-            _ => report.dt.limit.name().to_string(),
+            None => report.dt.limit.name().to_string(),
         };
         let msg = format!(
             "t = {:.4e} s, {:.1} steps/s, dt = {:.3e} s ({limit}), N = {}",
