@@ -32,7 +32,7 @@ use hefp_core::eos::Eos;
 use hefp_core::strength::Strength;
 use hefp_core::{Material, Simulation};
 use hefp_exact::penetration::{tate_resistance, ErodingRod, PenetrationState};
-use hefp_scenario::{Scenario, Shape};
+use hefp_scenario::{Scenario, Schedule, Shape};
 // Ordered maps: the station means are summed in particle-id order, the same every run.
 use std::collections::BTreeMap;
 
@@ -243,9 +243,9 @@ pub fn shaped_charge(text: &str) -> Result<ShapedChargeResult> {
     let mut jet: Vec<(u64, f64, f64)> = Vec::new();
     let (mut impact, mut consumed, mut counted) = (None::<(f64, f64, f64)>, 0.0, 0usize);
     let mut fastest = [0.0f64; 10];
-    let mut next = 0.5e-6;
-    while next <= end + 1e-12 {
-        run_steps(&mut sim, next.min(end))?;
+    // The stops of `hefp run` with outputs every 0.5 µs: the same steps.
+    for next in Schedule::Every(0.5e-6).times(end) {
+        run_steps(&mut sim, next)?;
         let p = &sim.particles;
         for i in of(&sim, liner) {
             if let Some(&(r0, _)) = initial.get(&p.id[i]) {
@@ -290,7 +290,6 @@ pub fn shaped_charge(text: &str) -> Result<ShapedChargeResult> {
         let depth = if impact.is_some() { (face_now - p.y[tip]).max(0.0) } else { 0.0 };
         let fastest_now = of(&sim, liner).map(|i| -p.vy[i]).fold(0.0, f64::max);
         history.push((sim.time, p.y[tip], -p.vy[tip], length, depth, hydro, fastest_now));
-        next += 0.5e-6;
     }
     let stations = (0..10)
         .filter_map(|k| {
@@ -365,16 +364,14 @@ pub fn efp(text: &str) -> Result<EfpResult> {
     let mut sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
     let e0 = Totals::of(&sim.particles).energy();
     let mut history = Vec::new();
-    let mut next = 10e-6;
-    while next <= end + 1e-12 {
-        run_steps(&mut sim, next.min(end))?;
+    for next in Schedule::Every(10e-6).times(end) {
+        run_steps(&mut sim, next)?;
         let p = &sim.particles;
         let mass: f64 = of(&sim, liner).map(|i| p.mass[i]).sum();
         let speed = -of(&sim, liner).map(|i| p.mass[i] * p.vy[i]).sum::<f64>() / mass;
         let along = |q: f64| quantile(of(&sim, liner).map(|i| (p.y[i], p.mass[i])).collect(), q);
         let radius = quantile(of(&sim, liner).map(|i| (p.x[i], p.mass[i])).collect(), 0.98);
         history.push((sim.time, speed, along(0.98) - along(0.02), 2.0 * radius));
-        next += 10e-6;
     }
     Ok(EfpResult {
         history,

@@ -271,14 +271,23 @@ pub enum Schedule {
 }
 
 impl Output {
-    /// The output times in s, ascending, none after `end_time`; the end time itself is
-    /// among them for [`Schedule::End`] and when it is listed or a multiple of the
-    /// interval (a multiple within 1e-9 of an interval counts).
+    /// The output times in s: [`Schedule::times`].
     pub fn output_times(&self, end_time: f64) -> Vec<f64> {
-        match &self.schedule {
+        self.schedule.times(end_time)
+    }
+}
+
+impl Schedule {
+    /// The times in s, ascending, none after `end_time`; the end time itself is among
+    /// them for [`Schedule::End`] and when it is listed or a multiple of the interval
+    /// (a multiple within 1e-9 of an interval counts). A multiple is `k × dt`, not a
+    /// running sum, whose last bits drift: a harness that samples a run with the same
+    /// interval stops it at the same times as `hefp run`, so takes the same steps.
+    pub fn times(&self, end_time: f64) -> Vec<f64> {
+        match self {
             Schedule::End => vec![end_time],
             Schedule::Times(t) => t.clone(),
-            Schedule::Every(dt) => {
+            &Schedule::Every(dt) => {
                 let n = (end_time / dt + 1e-9).floor() as usize;
                 // The last multiple may fall an ulp short of the end (13 × 5e-8 <
                 // 6.5e-7): it is the end, not a stop a sliver of a step before it.

@@ -221,6 +221,19 @@ split_ratio = 0.0
     every.schedule = hefp_scenario::Schedule::Every(5e-8);
     let times = every.output_times(6.5e-7);
     assert_eq!((times.len(), times.last().copied()), (13, Some(6.5e-7)));
+    // The stops are the multiples k × dt to the last bit, which a running sum is not
+    // (70 of the first 79 sums of 0.5 µs to 40 µs differ): a harness that samples a run with the same
+    // interval stops where `hefp run` does, and so takes the same steps.
+    let stops = hefp_scenario::Schedule::Every(0.5e-6).times(40e-6);
+    assert_eq!((stops.len(), stops.last().copied()), (80, Some(40e-6)));
+    assert!(stops[..79].iter().enumerate().all(|(k, &t)| t == (k + 1) as f64 * 0.5e-6));
+    let sums: Vec<f64> = (0..80)
+        .scan(0.0, |t, _| {
+            *t += 0.5e-6;
+            Some(*t)
+        })
+        .collect();
+    assert_eq!(stops[..79].iter().zip(&sums).filter(|(a, b)| a != b).count(), 70);
     assert_eq!(s.output.fields, vec!["rho", "speed"]);
     assert_eq!(s.output.pictures[0].range, Some((0.01, 10.0)));
     assert_eq!(s.output.pictures[0].colormap, "inferno");
