@@ -45,7 +45,7 @@ enum Command {
         /// Coarser resolutions (as in the test suite).
         #[arg(long)]
         quick: bool,
-        /// Run one section only: mhd, gurney (cylinder test and sandwich) or ordnance (long rod, shaped charge, EFP).
+        /// Run one section only: mhd, cracks (spall and tensile rod), gurney (cylinder test and sandwich) or ordnance (long rod, shaped charge, EFP).
         #[arg(long)]
         only: Option<String>,
     },

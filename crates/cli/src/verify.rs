@@ -64,8 +64,12 @@ fn pass(ok: bool) -> &'static str {
 type Section = (&'static str, fn(&mut String, &Path, usize) -> Result<()>);
 
 /// The sections `--only` may name.
-pub const SECTIONS: [Section; 3] = [
+pub const SECTIONS: [Section; 4] = [
     ("mhd", mhd),
+    ("cracks", |md, out, scale| {
+        spall(md, out, scale)?;
+        tensile_rod(md, out, scale)
+    }),
     ("gurney", |md, out, scale| {
         cylinder(md, out, scale)?;
         sandwich(md)
