@@ -222,8 +222,8 @@ split_ratio = 0.0
     let times = every.output_times(6.5e-7);
     assert_eq!((times.len(), times.last().copied()), (13, Some(6.5e-7)));
     // The stops are the multiples k × dt to the last bit, which a running sum is not
-    // (70 of the first 79 sums of 0.5 µs to 40 µs differ): a harness that samples a run with the same
-    // interval stops where `hefp run` does, and so takes the same steps.
+    // (70 of the first 79 sums of 0.5 µs to 40 µs differ): a harness that samples a
+    // run with the same interval stops where `hefp run` does, so takes the same steps.
     let stops = hefp_scenario::Schedule::Every(0.5e-6).times(40e-6);
     assert_eq!((stops.len(), stops.last().copied()), (80, Some(40e-6)));
     assert!(stops[..79].iter().enumerate().all(|(k, &t)| t == (k + 1) as f64 * 0.5e-6));
