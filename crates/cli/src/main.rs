@@ -32,11 +32,20 @@ enum Command {
         #[arg(long, default_value = "runs")]
         out: PathBuf,
         /// Resume the run in this directory from its newest checkpoint.
-        #[arg(long, conflicts_with = "file")]
+        #[arg(long, conflicts_with_all = ["file", "refine"])]
         restart: Option<PathBuf>,
+        /// Run on a finer lattice: every body's spacing divided by N (N² times the
+        /// particles). The gallery's `fine` variants are `--refine 2`.
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=64))]
+        refine: Option<u32>,
     },
     /// Validate a scenario file without running it.
-    Check { file: PathBuf },
+    Check {
+        file: PathBuf,
+        /// Check it as `hefp run --refine N` would run it.
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=64))]
+        refine: Option<u32>,
+    },
     /// Run the verification problems and write a report.
     Verify {
         /// Folder for the report.
@@ -127,12 +136,12 @@ fn main() {
     }
     let verbosity = if leader { verbosity } else { Verbosity::Quiet };
     let result = match cli.command {
-        None => run_scenario(None, Path::new("runs"), verbosity, crew.as_mut()),
+        None => run_scenario(None, None, Path::new("runs"), verbosity, crew.as_mut()),
         Some(Command::Run { restart: Some(dir), .. }) => restart(&dir, verbosity, crew.as_mut()),
-        Some(Command::Run { file, out, restart: None }) => {
-            run_scenario(file.as_deref(), &out, verbosity, crew.as_mut())
+        Some(Command::Run { file, out, restart: None, refine }) => {
+            run_scenario(file.as_deref(), refine, &out, verbosity, crew.as_mut())
         }
-        Some(Command::Check { file }) => check(&file),
+        Some(Command::Check { file, refine }) => check(&file, refine),
         Some(Command::Verify { out, quick, only }) => hefp::verify::run(&out, quick, only.as_deref()),
         Some(Command::Bench { sizes, steps, problems, threads }) => {
             hefp::bench::run(&problems, &sizes, &threads, steps)
@@ -154,22 +163,34 @@ fn main() {
     }
 }
 
-fn load(file: Option<&Path>) -> Result<Scenario> {
-    match file {
-        Some(f) => Scenario::load(f).map_err(|e| anyhow!("{e}")),
-        None => Scenario::parse(DEFAULT_SCENARIO, "blast.toml").map_err(|e| anyhow!("{e}")),
+/// The scenario of `file` (the built-in blast without one), refined by `refine`.
+fn load(file: Option<&Path>, refine: Option<u32>) -> Result<Scenario> {
+    let scenario = match file {
+        Some(f) => Scenario::load(f),
+        None => Scenario::parse(DEFAULT_SCENARIO, "blast.toml"),
+    };
+    match refine {
+        Some(n) => scenario.and_then(|s| s.refined(n)),
+        None => scenario,
     }
+    .map_err(|e| anyhow!("{e}"))
 }
 
-fn check(file: &Path) -> Result<()> {
-    let scenario = load(Some(file))?;
+fn check(file: &Path, refine: Option<u32>) -> Result<()> {
+    let scenario = load(Some(file), refine)?;
     let sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
     println!("{}: valid; {} particles, end time {} s", file.display(), sim.particles.len(), scenario.run.end_time);
     Ok(())
 }
 
-fn run_scenario(file: Option<&Path>, out: &Path, verbosity: Verbosity, crew: &mut dyn Crew) -> Result<()> {
-    let scenario = load(file)?;
+fn run_scenario(
+    file: Option<&Path>,
+    refine: Option<u32>,
+    out: &Path,
+    verbosity: Verbosity,
+    crew: &mut dyn Crew,
+) -> Result<()> {
+    let scenario = load(file, refine)?;
     let plan = RunPlan::from_scenario(&scenario);
     let sim = scenario.build().map_err(|e| anyhow!("{e}"))?;
     crew.check(&sim)?;

@@ -92,6 +92,9 @@ pub struct Scenario {
     pub gravity: Option<hefp_core::gravity::Gravity>,
     /// `[mhd]`, if any (spec §5).
     pub mhd: Option<hefp_core::mhd::Mhd>,
+    /// `[resolution] refine`, if the file has the table: the bodies' lattice spacings
+    /// are the file's divided by it.
+    pub refine: Option<u32>,
 }
 
 /// `[run]`.
@@ -327,6 +330,23 @@ impl Scenario {
     pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
         let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::unreadable(path, &e))?;
         Scenario::parse(&text, &path.display().to_string())
+    }
+
+    /// The scenario again with `[resolution] refine = n` appended to its text (after
+    /// the file's last line, so that messages still name the file's own lines, and the
+    /// run directory's copy of the text says how it was run). A file that has the table
+    /// already is refused: the two would disagree.
+    pub fn refined(&self, n: u32) -> Result<Scenario, ScenarioError> {
+        if let Some(k) = self.refine {
+            let at = spans::FieldPath::root().key("resolution").key("refine");
+            return Err(spans::SourceMap::new(&self.file_name, &self.source).error(
+                &at,
+                format!("the file sets refine = {k} already, and --refine {n} would set it again: give one of them"),
+            ));
+        }
+        let sep = if self.source.ends_with('\n') { "" } else { "\n" };
+        let text = format!("{}{sep}\n[resolution]\nrefine = {n}    # added by --refine {n}\n", self.source);
+        Scenario::parse(&text, &self.file_name)
     }
 
     /// Checks a scenario given as text; `file_name` is used in messages and, through its

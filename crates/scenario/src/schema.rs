@@ -61,6 +61,14 @@ pub struct File {
     pub output: Output,
     pub gravity: Option<hefp_core::gravity::Gravity>,
     pub mhd: Option<hefp_core::mhd::Mhd>,
+    pub resolution: Option<Resolution>,
+}
+
+/// `[resolution]`: the whole scenario on a finer lattice.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Resolution {
+    pub refine: i64,
 }
 
 #[derive(Deserialize)]
@@ -310,6 +318,10 @@ pub fn describe(keys: &[&str]) -> Option<&'static str> {
         (None, "body") => "[[body]] tables (an array of tables)",
         (None, "deposit") => "[[deposit]] tables (an array of tables)",
         (None, "output") => "an [output] table",
+        (None, "resolution") => "a [resolution] table with refine, a whole number from 1 to 64",
+        (Some("resolution"), "refine") => {
+            "a whole number from 1 to 64: every body's lattice spacing is divided by it"
+        }
         (None, "gravity") => {
             "a [gravity] table: type = \"uniform\" with g (m/s^2), or type = \"self\" with centre (m) and order"
         }

@@ -27,6 +27,9 @@ type Result<T> = std::result::Result<T, ScenarioError>;
 /// Most outputs (or checkpoints) an interval may ask for.
 const MAX_OUTPUTS: f64 = 100_000.0;
 
+/// The largest `[resolution] refine`.
+const MAX_REFINE: u32 = 64;
+
 /// Most corners of one polygon (the simplicity check takes their square).
 const MAX_POLYGON_CORNERS: usize = 10_000;
 
@@ -57,7 +60,8 @@ pub(crate) fn parse(text: &str, file_name: &str) -> Result<Scenario> {
     let domain = check.domain(file.domain, run.geometry)?;
     let numerics = check.numerics(file.numerics)?;
     let materials = check.materials(file.material)?;
-    let bodies = check.bodies(file.body, &materials, run.geometry, domain.as_ref())?;
+    let refine = check.resolution(file.resolution)?;
+    let bodies = check.bodies(file.body, &materials, run.geometry, domain.as_ref(), refine.unwrap_or(1))?;
     let deposits = check.deposits(file.deposit, run.geometry)?;
     let detonators = check.detonators(file.detonator, &materials, &bodies)?;
     let output = check.output(file.output, run.end_time)?;
@@ -112,6 +116,7 @@ pub(crate) fn parse(text: &str, file_name: &str) -> Result<Scenario> {
         output,
         gravity,
         mhd,
+        refine,
     })
 }
 
@@ -527,6 +532,7 @@ impl Check<'_> {
         materials: &[Material],
         geometry: Geometry,
         domain: Option<&Domain>,
+        refine: u32,
     ) -> Result<Vec<Body>> {
         let list = root().key("body");
         if raw.is_empty() {
@@ -548,7 +554,7 @@ impl Check<'_> {
             let material = self.material_index(&path.key("material"), &b.material, materials)?;
             let shape = self.shape(&path.key("shape"), b.shape)?;
             self.inside(&path.key("shape"), &shape, geometry, domain)?;
-            let lattice = self.lattice(&path.key("lattice"), b.lattice, &name, &shape, domain, &mut total)?;
+            let lattice = self.lattice(&path.key("lattice"), b.lattice, &name, &shape, domain, refine, &mut total)?;
             let state = self.state(&path.key("state"), b.state, &materials[usize::from(material)], geometry)?;
             self.masses(&path.key("state").key("density"), &state, &lattice, &shape, geometry, domain)?;
             let piece = match b.part_of {
@@ -572,9 +578,26 @@ impl Check<'_> {
         Ok(bodies)
     }
 
+    /// `[resolution] refine`, if the file has the table.
+    fn resolution(&self, raw: Option<schema::Resolution>) -> Result<Option<u32>> {
+        let Some(raw) = raw else { return Ok(None) };
+        match u32::try_from(raw.refine) {
+            Ok(n @ 1..=MAX_REFINE) => Ok(Some(n)),
+            _ => Err(self.error(
+                &root().key("resolution").key("refine"),
+                format!(
+                    "expected a whole number from 1 to {MAX_REFINE} (the lattice spacings are divided by it), got {}",
+                    raw.refine
+                ),
+            )),
+        }
+    }
+
     /// The lattice of a body: a spacing that double precision can lay out over the
     /// body, that fits the periodic sides, and that makes no more than
-    /// [`MAX_PARTICLES`] (counting the bodies before it in `total`).
+    /// [`MAX_PARTICLES`] (counting the bodies before it in `total`); the file's spacing
+    /// divided by `refine`.
+    #[allow(clippy::too_many_arguments)]
     fn lattice(
         &self,
         path: &FieldPath,
@@ -582,15 +605,26 @@ impl Check<'_> {
         name: &str,
         shape: &Shape,
         domain: Option<&Domain>,
+        refine: u32,
         total: &mut f64,
     ) -> Result<Lattice> {
         let at = path.key("spacing");
-        let lattice = Lattice { kind: raw.kind, spacing: self.positive(&at, raw.spacing, "lattice spacing in m")? };
+        let given = self.positive(&at, raw.spacing, "lattice spacing in m")?;
+        let lattice = Lattice { kind: raw.kind, spacing: given / f64::from(refine) };
         let s = lattice.spacing;
+        // What a message says of the spacing it reads: the file's, refined.
+        let refined = |msg: String| {
+            if refine == 1 {
+                msg
+            } else {
+                format!("{msg} (the file's {} m divided by [resolution] refine = {refine})", num(given))
+            }
+        };
         if !(1e-150..=1e150).contains(&s) {
-            return Err(
-                self.error(&at, format!("expected a lattice spacing between 1e-150 m and 1e150 m, got {} m", num(s)))
-            );
+            return Err(self.error(
+                &at,
+                refined(format!("expected a lattice spacing between 1e-150 m and 1e150 m, got {} m", num(s))),
+            ));
         }
         if lattice.kind == LatticeKind::Rings && !matches!(shape, Shape::Disk { .. }) {
             return Err(self.error(
@@ -604,12 +638,12 @@ impl Check<'_> {
         if s < 1e-9 * reach {
             return Err(self.error(
                 &at,
-                format!(
+                refined(format!(
                     "expected a lattice spacing of at least {} m for a body reaching {} m from the lattice origin (finer points are not distinct in double precision), got {} m",
                     approx(1e-9 * reach),
                     approx(reach),
                     num(s)
-                ),
+                )),
             ));
         }
         if let Some(d) = domain {
@@ -626,11 +660,12 @@ impl Check<'_> {
             };
             return Err(self.error(
                 &at,
-                format!(
-                    "{whose} would make up to {} particles, more than the limit of {MAX_PARTICLES}: use a spacing of at least {} m",
+                refined(format!(
+                    "{whose} would make up to {} particles, more than the limit of {MAX_PARTICLES}: use a spacing of at least {} m{}",
                     approx(n.ceil()),
-                    approx(s * (n / limit).sqrt())
-                ),
+                    approx(given * (n / limit).sqrt()),
+                    if refine == 1 { "" } else { " in the file" }
+                )),
             ));
         }
         Ok(lattice)

@@ -287,3 +287,27 @@ fn a_linear_velocity_is_its_gradient_times_the_offset() {
         assert!((p.vx[i] - (0.5 * dx - 2.0 * dy)).abs() < 1e-12 && (p.vy[i] - (3.0 * dx + 0.25 * dy)).abs() < 1e-12);
     }
 }
+
+/// `[resolution] refine = 2` lays every body on a lattice of half the spacing: four
+/// times the particles, the same mass and state; `refined` appends the table to the text
+/// (so the file's own lines keep their numbers) and refuses a file that has one.
+#[test]
+fn refining_halves_every_spacing_and_keeps_the_mass() {
+    let text = scenario("planar", "", &body(UNIT_SQUARE, SQUARE_01, STILL), "");
+    let coarse = read(&text);
+    assert_eq!(coarse.refine, None);
+    let fine = coarse.refined(2).unwrap_or_else(|e| panic!("{e:#}"));
+    assert_eq!(fine.refine, Some(2));
+    assert!(
+        fine.source.starts_with(&text) && fine.source.ends_with("[resolution]\nrefine = 2    # added by --refine 2\n")
+    );
+    let p = fine.particles().unwrap_or_else(|e| panic!("{e:#}"));
+    assert_eq!(p.len(), 400);
+    assert!(close(p.total_mass(), 2.0, 1e-12), "mass {} kg/m", p.total_mass());
+    assert!(p.h.iter().all(|&h| close(h, 0.05, 1e-12)));
+    assert!(p.e.iter().all(|&e| close(e, 0.8 / (0.4 * 2.0), 1e-12)));
+    assert_eq!(lay(&fine.source).len(), 400, "the refined text alone lays the same");
+    let again = fine.refined(3).expect_err("a second refinement");
+    assert_eq!(again.line(), Some(text.lines().count() + 3), "{again}");
+    assert!(again.message.contains("refine = 2 already"), "{again}");
+}
