@@ -95,6 +95,10 @@ enum Command {
         /// Thread counts to measure.
         #[arg(long, value_delimiter = ',', default_value = "1,2")]
         threads: Vec<usize>,
+        /// Rounds over the thread counts: each speed-up is the median of the rounds'
+        /// paired ratios (a shared machine's speed drifts between runs).
+        #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=100))]
+        repeat: u64,
     },
 }
 
@@ -143,8 +147,8 @@ fn main() {
         }
         Some(Command::Check { file, refine }) => check(&file, refine),
         Some(Command::Verify { out, quick, only }) => hefp::verify::run(&out, quick, only.as_deref()),
-        Some(Command::Bench { sizes, steps, problems, threads }) => {
-            hefp::bench::run(&problems, &sizes, &threads, steps)
+        Some(Command::Bench { sizes, steps, problems, threads, repeat }) => {
+            hefp::bench::run(&problems, &sizes, &threads, steps, repeat as usize)
         }
         Some(Command::Materials { name }) => hefp::materials::run(name.as_deref()),
         Some(Command::Plot { run, field, time, log, colormap }) => {

@@ -78,6 +78,19 @@ impl PhaseTimes {
     pub fn total(&self) -> f64 {
         self.neighbours + self.cells + self.eos + self.gradients + self.rates + self.integrate + self.upkeep
     }
+
+    /// The times of `self` and `other` added phase by phase.
+    pub fn plus(&self, other: &PhaseTimes) -> PhaseTimes {
+        PhaseTimes {
+            neighbours: self.neighbours + other.neighbours,
+            cells: self.cells + other.cells,
+            eos: self.eos + other.eos,
+            gradients: self.gradients + other.gradients,
+            rates: self.rates + other.rates,
+            integrate: self.integrate + other.integrate,
+            upkeep: self.upkeep + other.upkeep,
+        }
+    }
 }
 
 /// Adds the time since `start` to `slot`.
