@@ -168,14 +168,20 @@ impl Cracks {
     /// crack volume V' (the particle's density and energy fixed). Tension drives the
     /// root up until the pressure it leaves no longer exceeds the threshold; compression
     /// drives it down, to zero at most. The cracks stay below `limit`, the particle's
-    /// whole specific volume 1/ρ.
+    /// whole specific volume 1/ρ: a step that compressed the particle by more than its
+    /// solid's share of it (0.6 % of a copper particle that is 99.4 % cracks) leaves
+    /// `vc` above `limit`, and the cracks must close at least that far, into the range
+    /// where the solid has a density.
     pub fn advance(&self, vc: f64, d: f64, dt: f64, limit: f64, pressure: impl Fn(f64) -> f64) -> f64 {
         let g = |v: f64| v - vc - dt * self.rate(pressure(v), v, d);
+        if vc >= limit {
+            return if g(0.0) >= 0.0 { 0.0 } else { Self::bisect(&g, 0.0, limit) };
+        }
         let g0 = g(vc);
         if g0 == 0.0 {
             return vc;
         }
-        let (mut lo, mut hi) = if g0 < 0.0 {
+        let (lo, hi) = if g0 < 0.0 {
             // Opening: find where the residual turns positive (the tension relieved).
             let step = self.vc0.max(1e-3 * self.vc1);
             let mut hi = (vc + step).min(0.5 * (vc + limit));
@@ -195,6 +201,11 @@ impl Cracks {
             }
             (0.0, vc)
         };
+        Self::bisect(&g, lo, hi)
+    }
+
+    /// The root of an increasing residual `g` between `lo` (below it) and `hi` (above).
+    fn bisect(g: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
         for _ in 0..BISECTIONS {
             let mid = 0.5 * (lo + hi);
             if g(mid) < 0.0 {
@@ -276,6 +287,25 @@ mod tests {
         assert_eq!(CU.advance(1e-6, 0.0, 1.0, 1.0 / rho, &p), 0.0);
         let partly = CU.advance(1e-6, 0.0, 1e-12, 1.0 / rho, &p);
         assert!(partly < 1e-6 && partly > 0.0);
+    }
+
+    /// Copper spray, 99.4 % cracks (55 kg/m³), pressed by 10 % in one step (the volume
+    /// limit allows that much): the bulk's specific volume is then below the cracks'
+    /// own. Before, the bisection searched up to the old crack volume, through densities
+    /// below zero, and left the solid at 56 kg/m³. The cracks close into the range where the solid has a
+    /// density, to the root of the backward-Euler step, and the solid is left near its
+    /// reference density at the pressure that closes them that fast.
+    #[test]
+    fn a_step_that_crushes_spray_below_its_crack_volume_closes_the_cracks_that_far() {
+        let vc = 1.0 / 55.0 - 1.0 / 8930.0;
+        let rho = 55.0 / 0.9;
+        assert!(vc > 1.0 / rho);
+        let (dt, p) = (1e-8, linear_solid(rho));
+        let closed = CU.advance(vc, 0.0, dt, 1.0 / rho, &p);
+        let rho_s = solid_density(rho, closed);
+        assert!(rho_s > 8930.0 && rho_s < 1.1 * 8930.0, "solid density {rho_s}");
+        let residual = closed - vc - dt * CU.rate(p(closed), closed, 0.0);
+        assert!(residual.abs() < 1e-12 * vc, "residual {residual:e}");
     }
 
     #[test]
