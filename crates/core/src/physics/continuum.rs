@@ -116,22 +116,56 @@ impl Rates {
     }
 }
 
+/// Whether points i and j belong to one continuum: the same body, or two gases (whose
+/// faces are ordinary faces, not contacts).
+fn one_continuum(pts: &Points, i: usize, j: usize) -> bool {
+    pts.body[i] == pts.body[j] || (pts.gas[i] && pts.gas[j])
+}
+
+/// The least-squares velocity gradient `[∂u/∂x, ∂u/∂y, ∂v/∂x, ∂v/∂y]` of particle i
+/// over the points of its stencil in its own continuum (the pseudo-inverse where they
+/// leave a direction unresolved, zero where there are none).
+fn own_velocity_gradient(list: &NeighbourList, pts: &Points, i: usize) -> [f64; 4] {
+    let own = || list.of(i).iter().map(|&j| j as usize).filter(|&j| one_continuum(pts, i, j));
+    let off = |j: usize| (pts.x[j] - pts.x[i], pts.y[j] - pts.y[i]);
+    let (inv, _) = crate::stencil::inverse(&crate::stencil::moment_matrix(own().map(off)));
+    let mut g = [0.0; 4];
+    for j in own() {
+        let (dx, dy) = off(j);
+        let w = 1.0 / (dx * dx + dy * dy);
+        let (sx, sy) = (w * (inv[0] * dx + inv[1] * dy), w * (inv[1] * dx + inv[2] * dy));
+        let (du, dv) = (pts.vx[j] - pts.vx[i], pts.vy[j] - pts.vy[i]);
+        g = [g[0] + sx * du, g[1] + sy * du, g[2] + sx * dv, g[3] + sy * dv];
+    }
+    g
+}
+
 /// Least-squares gradients of pressure, velocity and (outside gases) the stress deviator
-/// at the real particles, then mirrored onto the images.
+/// at the real particles, then mirrored onto the images. The velocity's is its own
+/// continuum's: across a contact the velocity jumps (the bodies slide and close), and a
+/// free face extrapolates the gradient. A jet's stray particle flying alone towards a
+/// plate, its stencil reaching the plate at rest, read −7 × 10⁵ /s of compression from
+/// it and was crushed from 160 to 10⁴ kg/m³ in 47 steps before it touched anything.
 pub fn gradients(list: &NeighbourList, st: &Stencils, pts: &mut Points) {
     let n = pts.n_real;
-    let [gpx, gpy, gxx, gxy, gyx, gyy, rest @ ..] = &mut pts.grad;
+    let mut grad = std::mem::take(&mut pts.grad);
+    let [gpx, gpy, gxx, gxy, gyx, gyy, rest @ ..] = &mut grad;
     let [sxxx, sxxy, syyx, syyy, sxyx, sxyy] = rest;
-    let (p, vx, vy, gas) = (&pts.p, &pts.vx, &pts.vy, &pts.gas);
-    let (sxx, syy, sxy) = (&pts.sxx, &pts.syy, &pts.sxy);
+    let points = &*pts;
+    let (p, vx, vy, gas) = (&points.p, &points.vx, &points.vy, &points.gas);
+    let (sxx, syy, sxy) = (&points.sxx, &points.syy, &points.sxy);
     (&mut gpx[..n], &mut gpy[..n], &mut gxx[..n], &mut gxy[..n], &mut gyx[..n], &mut gyy[..n])
         .into_par_iter()
         .zip((&mut sxxx[..n], &mut sxxy[..n], &mut syyx[..n], &mut syyy[..n], &mut sxyx[..n], &mut sxyy[..n]))
         .enumerate()
         .for_each(|(i, ((a, b, c, d, e, f), s))| {
             (*a, *b) = st.gradient(list, i, p);
-            (*c, *d) = st.gradient(list, i, vx);
-            (*e, *f) = st.gradient(list, i, vy);
+            if list.of(i).iter().all(|&j| one_continuum(points, i, j as usize)) {
+                (*c, *d) = st.gradient(list, i, vx);
+                (*e, *f) = st.gradient(list, i, vy);
+            } else {
+                [*c, *d, *e, *f] = own_velocity_gradient(list, points, i);
+            }
             let (s0, s1, s2, s3, s4, s5) = s;
             if gas[i] {
                 (*s0, *s1, *s2, *s3, *s4, *s5) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
@@ -141,6 +175,7 @@ pub fn gradients(list: &NeighbourList, st: &Stencils, pts: &mut Points) {
                 (*s4, *s5) = st.gradient(list, i, sxy);
             }
         });
+    pts.grad = grad;
     pts.gradients_to_images();
 }
 
@@ -554,4 +589,48 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                 [0.0; 4]
             };
         });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::neighbours::{select_brute_force, SelectionRule};
+
+    /// A square lattice, 12 × 12 at 1 mm: a solid slab below y = 6 mm in a linear
+    /// velocity field, another solid at rest above it. Along the interface the stencils
+    /// reach across; each particle's velocity gradient is its own body's, exactly
+    /// (a linear field is fitted exactly), where the whole stencil's is not.
+    #[test]
+    fn the_velocity_gradient_is_the_own_bodys_across_a_contact() {
+        let (n, h) = (12, 1e-3);
+        let mut pts = Points::default();
+        for k in 0..n * n {
+            let (x, y) = ((k % n) as f64 * h, (k / n) as f64 * h);
+            let below = y < 6e-3;
+            pts.x.push(x);
+            pts.y.push(y);
+            pts.vx.push(if below { 100.0 + 2e4 * x - 3e4 * y } else { 0.0 });
+            pts.vy.push(if below { -50.0 + 1e4 * x + 4e4 * y } else { 0.0 });
+            pts.body.push(u32::from(!below));
+            pts.gas.push(false);
+        }
+        pts.n_real = n * n;
+        let rule = SelectionRule { search_factor: 3.0, stencil_factor: 2.05, min_neighbours: 9 };
+        let list = select_brute_force(&pts.x, &pts.y, &vec![h; n * n], &rule);
+        let mut st = Stencils::default();
+        st.build(&list, &pts.x, &pts.y);
+        let mut mixed = 0;
+        for i in (0..n * n).filter(|&i| pts.body[i] == 0) {
+            let g = own_velocity_gradient(&list, &pts, i);
+            for (got, want) in g.iter().zip([2e4, -3e4, 1e4, 4e4]) {
+                assert!((got - want).abs() < 1e-9 * 4e4, "particle {i}: {g:?}");
+            }
+            if list.of(i).iter().any(|&j| pts.body[j as usize] != 0) {
+                mixed += 1;
+                let (_, whole) = st.gradient(&list, i, &pts.vy);
+                assert!((whole - 4e4).abs() > 1e3, "particle {i}: the whole stencil's ∂v/∂y {whole}");
+            }
+        }
+        assert!(mixed >= n, "only {mixed} stencils reach across");
+    }
 }
