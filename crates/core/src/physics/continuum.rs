@@ -205,7 +205,9 @@ struct ContactFace {
 /// stresses and velocities along `n_c` gives the pressure `p* ≥ 0` (a contact under
 /// tension opens); it acts on the face's own area vector, so that a uniform pressure
 /// still exerts no force; no shear. Energy flows with the common face velocity
-/// `u* n_c + (mean tangential velocity)`, the same from both sides.
+/// `u* n_c + v_t n_t`, the same from both sides: `v_t` the mean tangential velocity, or
+/// where the face's force speeds the sliding up, the one that shares the heat it takes
+/// in proportion to the heat each side holds.
 fn contact(pts: &Points, i: usize, j: usize, f: &Face, q: Viscosity) -> ContactFace {
     // The flatter side's normal where one is clearly flatter (a corner sliding on a
     // flat surface follows the surface), else the mean of both.
@@ -244,7 +246,16 @@ fn contact(pts: &Points, i: usize, j: usize, f: &Face, q: Viscosity) -> ContactF
         du = if z > 0.0 { own / z } else { 0.0 };
     }
     let (tx, ty) = (-ny, nx);
-    let vt = 0.5 * ((pts.vx[i] + pts.vx[j]) * tx + (pts.vy[i] + pts.vy[j]) * ty);
+    // The force on the tilted face has a part along the interface, `f_t`, whose power
+    // on the sliding, `f_t (v_tj − v_ti)`, is the heat the common velocity's tangential
+    // part shares out: at the mean velocity, half to each side. Where it is negative
+    // (the force speeds the sliding up) each side pays in proportion to the heat it
+    // holds above absolute zero: halves took the apex of a shaped charge's copper
+    // liner, the products sliding over it, to −5.6 × 10⁵ J/kg (−1 150 K) within 4 µs.
+    let (vti, vtj) = (pts.vx[i] * tx + pts.vy[i] * ty, pts.vx[j] * tx + pts.vy[j] * ty);
+    let sliding_heat = -pstar * (f.nx * tx + f.ny * ty) * (vtj - vti);
+    let (hi, hj) = (pts.heat[i], pts.heat[j]);
+    let vt = if sliding_heat < 0.0 && hi + hj > 0.0 { (hi * vtj + hj * vti) / (hi + hj) } else { 0.5 * (vti + vtj) };
     let common = ((ui + du) * nx + vt * tx, (ui + du) * ny + vt * ty);
     let force = (-pstar * f.nx, -pstar * f.ny);
     let dot = |a: (f64, f64), b: (f64, f64)| a.0 * b.0 + a.1 * b.1;

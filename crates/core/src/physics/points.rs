@@ -45,6 +45,10 @@ pub struct Points {
     pub body: Vec<u32>,
     /// Whether the point is a gas (no reference density).
     pub gas: Vec<bool>,
+    /// Heat the point holds above absolute zero, `m c_v T` (J; `m e` without a specific
+    /// heat; none below zero): what it can give up to the work a contact's sliding takes
+    /// ([`super::continuum`]'s `contact`).
+    pub heat: Vec<f64>,
     /// Outward normal of the point's body where another body is near (else zero),
     /// see [`super::continuum::contact_normals`].
     pub contact_normal: [Vec<f64>; 2],
@@ -85,6 +89,7 @@ impl Points {
             &mut self.sxy,
             &mut self.cs,
             &mut self.va,
+            &mut self.heat,
         ] {
             v.resize(n, 0.0);
         }
@@ -137,6 +142,11 @@ impl Points {
         self.sxx[..n].copy_from_slice(&parts.sxx);
         self.syy[..n].copy_from_slice(&parts.syy);
         self.sxy[..n].copy_from_slice(&parts.sxy);
+        self.heat[..n].par_iter_mut().enumerate().for_each(|(i, h)| {
+            let material = &materials[parts.material[i] as usize];
+            let above_zero = material.specific_heat.map_or(parts.e[i], |cv| cv * material.temperature(parts.e[i]));
+            *h = (parts.mass[i] * above_zero).max(0.0);
+        });
         self.gas.clear();
         let gas = |m: u16| materials[m as usize].is_gas();
         self.gas.extend(parts.material.iter().map(|&m| gas(m)));
@@ -162,6 +172,7 @@ impl Points {
             self.sxy[n + k] = im.s[0] * im.s[1] * parts.sxy[s];
             self.cs[n + k] = self.cs[s];
             self.va[n + k] = self.va[s];
+            self.heat[n + k] = self.heat[s];
         }
     }
 
