@@ -29,7 +29,7 @@ fn a_long_rod_penetrates_as_tate_alekseevskii_says() {
 /// liner from its apex: the copper is shocked and heated, so no particle's internal
 /// energy may fall below its start (300 K) by more than 1 K's worth. Before a contact
 /// face shared the heat its sliding takes by the heat each side holds, the products
-/// sliding over the apex took it to −1 131 K by 6 µs. Energy is conserved to 10⁻⁹ (the
+/// sliding over the apex took it to −1 088 K by 6 µs. Energy is conserved to 10⁻⁹ (the
 /// gas floor adds nothing this early).
 #[test]
 fn the_products_sliding_over_the_liner_do_not_cool_it() {
