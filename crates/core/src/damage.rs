@@ -291,10 +291,10 @@ mod tests {
 
     /// Copper spray, 99.4 % cracks (55 kg/m³), pressed by 10 % in one step (the volume
     /// limit allows that much): the bulk's specific volume is then below the cracks'
-    /// own. Before, the bisection searched up to the old crack volume, through densities
-    /// below zero, and left the solid at 56 kg/m³. The cracks close into the range where the solid has a
-    /// density, to the root of the backward-Euler step, and the solid is left near its
-    /// reference density at the pressure that closes them that fast.
+    /// own. The cracks close into the range where the solid has a density, to the root
+    /// of the backward-Euler step, and the solid is left near its reference density at
+    /// the pressure that closes them that fast. Before, the bisection searched up to the
+    /// old crack volume, through densities below zero, and left the solid at 56 kg/m³.
     #[test]
     fn a_step_that_crushes_spray_below_its_crack_volume_closes_the_cracks_that_far() {
         let vc = 1.0 / 55.0 - 1.0 / 8930.0;

@@ -71,6 +71,12 @@ pub fn inverse(m: &[f64; 3]) -> ([f64; 3], bool) {
     ([ex * ex / hi, ex * ey / hi, ey * ey / hi], true)
 }
 
+/// `ψ = M⁻¹ w Δx` of one neighbour at offset `(dx, dy)`, `w = 1/d²`, from `M⁻¹`.
+pub fn coefficient(inv: &[f64; 3], (dx, dy): (f64, f64)) -> [f64; 2] {
+    let w = 1.0 / (dx * dx + dy * dy);
+    [w * (inv[0] * dx + inv[1] * dy), w * (inv[1] * dx + inv[2] * dy)]
+}
+
 /// The least-squares coefficients ψ = (ψ_x, ψ_y) of every stencil slot, in the
 /// neighbour lists' order.
 #[derive(Clone, Debug, Default)]
@@ -96,9 +102,7 @@ impl Stencils {
                     let (inv, pseudo) = inverse(&m);
                     *degenerate = pseudo;
                     for (s, &j) in psi.iter_mut().zip(nb) {
-                        let (dx, dy) = off(j);
-                        let w = 1.0 / (dx * dx + dy * dy);
-                        *s = [w * (inv[0] * dx + inv[1] * dy), w * (inv[1] * dx + inv[2] * dy)];
+                        *s = coefficient(&inv, off(j));
                     }
                     block.set(k, &psi[..nb.len()]);
                 }

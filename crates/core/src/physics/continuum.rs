@@ -131,9 +131,7 @@ fn own_velocity_gradient(list: &NeighbourList, pts: &Points, i: usize) -> [f64; 
     let (inv, _) = crate::stencil::inverse(&crate::stencil::moment_matrix(own().map(off)));
     let mut g = [0.0; 4];
     for j in own() {
-        let (dx, dy) = off(j);
-        let w = 1.0 / (dx * dx + dy * dy);
-        let (sx, sy) = (w * (inv[0] * dx + inv[1] * dy), w * (inv[1] * dx + inv[2] * dy));
+        let [sx, sy] = crate::stencil::coefficient(&inv, off(j));
         let (du, dv) = (pts.vx[j] - pts.vx[i], pts.vy[j] - pts.vy[i]);
         g = [g[0] + sx * du, g[1] + sy * du, g[2] + sx * dv, g[3] + sy * dv];
     }
@@ -444,7 +442,7 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                     continue;
                 }
                 let j = f.neighbour as usize;
-                if pts.body[j] != pts.body[i] && !(pts.gas[i] && pts.gas[j]) {
+                if !one_continuum(pts, i, j) {
                     let c = contact(pts, i, j, f, set.viscosity);
                     fx += f.area * c.force.0;
                     fy += f.area * c.force.1;
