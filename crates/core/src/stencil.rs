@@ -47,14 +47,17 @@ pub fn well_conditioned(m: &[f64; 3]) -> bool {
     hi > 0.0 && lo >= MIN_CONDITION * hi
 }
 
-/// `M⁻¹`, or its pseudo-inverse when `M` is singular or nearly so. The flag says
-/// whether the pseudo-inverse was needed.
-pub fn inverse(m: &[f64; 3]) -> ([f64; 3], bool) {
+/// Ratio λ_min/λ_max below which a widened stencil's moment matrix counts as singular.
+pub const SINGULAR: f64 = 1e-6;
+
+/// `M⁻¹`, or its pseudo-inverse when `λ_min < min_ratio λ_max` (the direction of
+/// λ_min unresolved). The flag says whether the pseudo-inverse was needed.
+pub fn inverse(m: &[f64; 3], min_ratio: f64) -> ([f64; 3], bool) {
     let (lo, hi) = eigenvalues(m);
     if hi <= 0.0 {
         return ([0.0; 3], true);
     }
-    if lo >= 1e-6 * hi {
+    if lo >= min_ratio * hi {
         let det = m[0] * m[2] - m[1] * m[1];
         return ([m[2] / det, -m[1] / det, m[0] / det], false);
     }
@@ -99,7 +102,7 @@ impl Stencils {
                     let nb = list.of(i);
                     let off = |j: u32| (px[j as usize] - px[i], py[j as usize] - py[i]);
                     let m = moment_matrix(nb.iter().map(|&j| off(j)));
-                    let (inv, pseudo) = inverse(&m);
+                    let (inv, pseudo) = inverse(&m, SINGULAR);
                     *degenerate = pseudo;
                     for (s, &j) in psi.iter_mut().zip(nb) {
                         *s = coefficient(&inv, off(j));

@@ -50,7 +50,7 @@ use super::points::Points;
 use super::stress;
 use crate::cells::{Cells, Face, VACUUM};
 use crate::neighbours::NeighbourList;
-use crate::stencil::Stencils;
+use crate::stencil::{Stencils, MIN_CONDITION};
 use rayon::prelude::*;
 use std::f64::consts::PI;
 
@@ -123,12 +123,17 @@ fn one_continuum(pts: &Points, i: usize, j: usize) -> bool {
 }
 
 /// The least-squares velocity gradient `[∂u/∂x, ∂u/∂y, ∂v/∂x, ∂v/∂y]` of particle i
-/// over the points of its stencil in its own continuum (the pseudo-inverse where they
-/// leave a direction unresolved, zero where there are none).
+/// over the points of its stencil in its own continuum (zero where there are none).
+/// Those points were not widened to a well-conditioned set, as the stencil was: where
+/// they resolve a direction less well than a stencil must ([`MIN_CONDITION`]), the
+/// gradient has no component along it. A spray particle sliding on a plate, its only
+/// two own points ahead and behind it and 0.5 mm off its line, read −3.4 × 10⁶ /s of
+/// compression across the line from their velocities, and its free faces, moving with
+/// that gradient, crushed it to 85 times solid density.
 fn own_velocity_gradient(list: &NeighbourList, pts: &Points, i: usize) -> [f64; 4] {
     let own = || list.of(i).iter().map(|&j| j as usize).filter(|&j| one_continuum(pts, i, j));
     let off = |j: usize| (pts.x[j] - pts.x[i], pts.y[j] - pts.y[i]);
-    let (inv, _) = crate::stencil::inverse(&crate::stencil::moment_matrix(own().map(off)));
+    let (inv, _) = crate::stencil::inverse(&crate::stencil::moment_matrix(own().map(off)), MIN_CONDITION);
     let mut g = [0.0; 4];
     for j in own() {
         let [sx, sy] = crate::stencil::coefficient(&inv, off(j));
@@ -641,5 +646,43 @@ mod tests {
             }
         }
         assert!(mixed >= n, "only {mixed} stencils reach across");
+    }
+
+    /// The spray particle of [`own_velocity_gradient`]'s comment, at the origin on a
+    /// plate at rest (1 mm lattice below y = −1.9 mm), with its two own points ahead and
+    /// behind it, the one behind 0.49 mm off the line, at the velocities the gallery's
+    /// shaped charge gave them (relative to it). No component of the gradient may exceed
+    /// the largest difference quotient |Δv|/d of those points (4.3 × 10⁵ /s): a fit
+    /// through two nearly aligned points read −3.4 × 10⁶ /s across their line.
+    #[test]
+    fn two_nearly_aligned_own_points_give_no_gradient_across_their_line() {
+        let mut pts = Points::default();
+        let mut add = |x: f64, y: f64, v: (f64, f64), body: u32| {
+            pts.x.push(x);
+            pts.y.push(y);
+            pts.vx.push(v.0);
+            pts.vy.push(v.1);
+            pts.body.push(body);
+            pts.gas.push(false);
+        };
+        add(0.0, 0.0, (2600.0, 200.0), 0);
+        add(4.54e-3, 0.02e-3, (2140.0, 40.0), 0);
+        add(-3.96e-3, 0.49e-3, (1930.0, -1378.0), 0);
+        for k in 0..15 * 4 {
+            add((k % 15) as f64 * 1e-3 - 7e-3, -1.9e-3 - (k / 15) as f64 * 1e-3, (0.0, 0.0), 1);
+        }
+        let n = pts.x.len();
+        pts.n_real = n;
+        let mut h = vec![1e-3; n];
+        h[..3].fill(2e-3);
+        let rule = SelectionRule { search_factor: 3.0, stencil_factor: 2.05, min_neighbours: 9 };
+        let list = select_brute_force(&pts.x, &pts.y, &h, &rule);
+        assert_eq!(list.of(0).iter().filter(|&&j| pts.body[j as usize] == 0).count(), 2, "{:?}", list.of(0));
+        let bound = [1, 2]
+            .iter()
+            .map(|&j| (pts.vx[j] - pts.vx[0]).hypot(pts.vy[j] - pts.vy[0]) / pts.x[j].hypot(pts.y[j]))
+            .fold(0.0, f64::max);
+        let g = own_velocity_gradient(&list, &pts, 0);
+        assert!(g.iter().all(|c| c.abs() <= bound), "gradient {g:?}, bound {bound:.3e} /s");
     }
 }
