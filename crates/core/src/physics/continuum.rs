@@ -71,6 +71,11 @@ const RECONSTRUCTION: f64 = 0.3;
 /// surface, for a magnetic drive ([`crate::mhd`]).
 const SURFACE_FACE: f64 = 1e-6;
 
+/// A solid whose own volume `m/ρ` is below this fraction of its cell's flies almost
+/// alone: its vacuum faces, drawn by vacuum points far from its matter, may expand it
+/// (the release of its own stress) but not compress it.
+const FLYING_ALONE: f64 = 0.1;
+
 /// Time derivatives of every real particle.
 #[derive(Clone, Debug, Default)]
 pub struct Rates {
@@ -356,7 +361,14 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
             // faces' pressure less it (see the module's comment).
             let pb = crate::mhd::pressure(set.bphi[i]);
             // Volume rate of the vacuum faces' release (a solid's volume follows it).
+            // For a solid flying almost alone the velocity field extrapolated to faces
+            // far from its matter is its neighbours', not its own: a copper particle at
+            // 1/280 of its cell, among a jet's spray, was compressed by its vacuum faces
+            // (no work: its energy did not rise) as fast as its faces with the spray
+            // expanded it (with work), and its internal energy ran down to −4 × 10⁷
+            // J/kg over 300 steps until it and its neighbour blew up.
             let mut released = 0.0;
+            let alone = set.mass[i] < FLYING_ALONE * pts.rho[i] * cells.volume[i];
             // The velocity gradient of the stress rate, Green–Gauss over the cell's faces
             // with the interface velocities, `∇w = (1/a) Σ_f l_f (w*_f − w_i) ⊗ n_f`: the
             // same face velocities as the work, so that the stress power Σ S:D equals
@@ -423,7 +435,8 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                     }
                     let (dux, duy) = (lx + dun * nx + dut * tx, ly + dun * ny + dut * ty);
                     add_outer(&mut gg, f.len, (dux, duy), (nx, ny));
-                    released += f.area * (dux * nx + duy * ny);
+                    let opening = dux * nx + duy * ny;
+                    released += f.area * if alone { opening.max(0.0) } else { opening };
                     if p_ext > 0.0 {
                         let (fnx, fny) = (-p_ext * f.area * nx, -p_ext * f.area * ny);
                         fx += fnx;
