@@ -365,8 +365,8 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
             // far from its matter is its neighbours', not its own: a copper particle at
             // 1/280 of its cell, among a jet's spray, was compressed by its vacuum faces
             // (no work: its energy did not rise) as fast as its faces with the spray
-            // expanded it (with work), and its internal energy ran down to −4 × 10⁷
-            // J/kg over 300 steps until it and its neighbour blew up.
+            // expanded it (with work), and its internal energy ran down to −4.4 × 10⁷
+            // J/kg over 280 steps until it and its neighbour blew up.
             let mut released = 0.0;
             let alone = set.mass[i] < FLYING_ALONE * pts.rho[i] * cells.volume[i];
             // The velocity gradient of the stress rate, Green–Gauss over the cell's faces
