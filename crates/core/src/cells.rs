@@ -98,36 +98,50 @@ struct Vertex {
 
 const MAX_VERTICES: usize = 64;
 
-/// Cuts the polygon by the half-plane `(p − m)·n ≤ 0`; the new edge is labelled `label`.
-/// Returns whether it cut anything off.
-fn clip(poly: &mut Vec<Vertex>, mx: f64, my: f64, nx: f64, ny: f64, label: u32, out: &mut Vec<Vertex>) -> bool {
+/// Cuts the polygon by the half-plane `(p − m)·n ≤ 0`, `n` a unit vector; the new edge
+/// is labelled `label`. Returns, if it cut anything off, the squared distance from
+/// `(cx, cy)` to the farthest vertex left.
+fn clip(
+    poly: &mut Vec<Vertex>,
+    (mx, my): (f64, f64),
+    (nx, ny): (f64, f64),
+    label: u32,
+    (cx, cy): (f64, f64),
+    out: &mut Vec<Vertex>,
+) -> Option<f64> {
     let side = |v: &Vertex| (v.x - mx) * nx + (v.y - my) * ny;
+    let k = poly.len();
     if poly.iter().all(|v| side(v) <= 0.0) {
-        return false;
+        return None;
     }
     out.clear();
-    let k = poly.len();
-    for a in 0..k {
-        let (va, vb) = (poly[a], poly[(a + 1) % k]);
-        let (sa, sb) = (side(&va), side(&vb));
+    let mut far = 0.0f64;
+    let mut keep = |out: &mut Vec<Vertex>, v: Vertex| {
+        far = far.max((v.x - cx).powi(2) + (v.y - cy).powi(2));
+        out.push(v);
+    };
+    // Each vertex's side computed once; the first vertex is also the last one's next.
+    let (mut va, mut sa) = (poly[0], side(&poly[0]));
+    for a in 1..=k {
+        let vb = poly[if a == k { 0 } else { a }];
+        let sb = side(&vb);
         if sa <= 0.0 {
-            out.push(va);
+            keep(out, va);
         }
         if (sa <= 0.0) != (sb <= 0.0) {
             let t = sa / (sa - sb);
             let p = Vertex { x: va.x + t * (vb.x - va.x), y: va.y + t * (vb.y - va.y), edge: va.edge };
-            if sa <= 0.0 {
-                // Leaving: the cut edge starts here.
-                out.push(Vertex { edge: label, ..p });
-            } else {
-                out.push(p);
-            }
+            // Leaving, the cut edge starts here.
+            keep(out, if sa <= 0.0 { Vertex { edge: label, ..p } } else { p });
         }
+        (va, sa) = (vb, sb);
     }
-    if out.len() <= MAX_VERTICES {
-        std::mem::swap(poly, out);
+    if out.len() > MAX_VERTICES {
+        // Too many vertices to keep: the polygon stays as it was.
+        return Some(reach2(poly, cx, cy) / 4.0);
     }
-    true
+    std::mem::swap(poly, out);
+    Some(far)
 }
 
 /// The points cells are cut among: the real particles first, then images up to
@@ -165,7 +179,7 @@ fn voronoi(i: usize, grid: &CellGrid, pts: CutPoints, h: f64, poly: &mut Vec<Ver
     start_box(xi, yi, h, poly);
     let mut far = reach2(poly, xi, yi);
     for k in 0.. {
-        let inside = grid.for_each_in_ring(xi, yi, k, |j| cut_by(i, j, pts, &mut far, poly, scratch));
+        let inside = grid.for_each_in_ring(xi, yi, k, |j, at| cut_by(i, j, at, pts, &mut far, poly, scratch));
         let beyond = k as f64 * grid.cell_size();
         if !inside || beyond * beyond >= far {
             return;
@@ -175,14 +189,22 @@ fn voronoi(i: usize, grid: &CellGrid, pts: CutPoints, h: f64, poly: &mut Vec<Ver
 
 /// Cuts point `i`'s cell `poly` by its bisector with point `j`, if `j` lies within
 /// `far` (the cell's [`reach2`], kept up to date).
-fn cut_by(i: usize, j: u32, pts: CutPoints, far: &mut f64, poly: &mut Vec<Vertex>, scratch: &mut Vec<Vertex>) {
+fn cut_by(
+    i: usize,
+    j: u32,
+    [xj, yj]: [f64; 2],
+    pts: CutPoints,
+    far: &mut f64,
+    poly: &mut Vec<Vertex>,
+    scratch: &mut Vec<Vertex>,
+) {
     let (xi, yi) = (pts.x[i], pts.y[i]);
-    let (dx, dy) = (pts.x[j as usize] - xi, pts.y[j as usize] - yi);
+    let (dx, dy) = (xj - xi, yj - yi);
     let d2 = dx * dx + dy * dy;
     if d2 > 0.0 && d2 <= *far {
         let d = d2.sqrt();
-        if clip(poly, xi + 0.5 * dx, yi + 0.5 * dy, dx / d, dy / d, j, scratch) {
-            *far = reach2(poly, xi, yi);
+        if let Some(r) = clip(poly, (xi + 0.5 * dx, yi + 0.5 * dy), (dx / d, dy / d), j, (xi, yi), scratch) {
+            *far = 4.0 * r;
         }
     }
 }
@@ -221,7 +243,7 @@ fn outline(i: usize, list: &NeighbourList, pts: CutPoints, h: f64, poly: &mut Ve
     start_box(pts.x[i], pts.y[i], h, poly);
     let mut far = reach2(poly, pts.x[i], pts.y[i]);
     for &j in list.clip_of(i) {
-        cut_by(i, j, pts, &mut far, poly, scratch);
+        cut_by(i, j, [pts.x[j as usize], pts.y[j as usize]], pts, &mut far, poly, scratch);
     }
     finish_outline(i, list.clip_of(i), pts, h, poly, scratch);
 }
@@ -244,7 +266,7 @@ fn finish_outline(i: usize, clips: &[u32], pts: CutPoints, h: f64, poly: &mut Ve
         for k in 0..DISC_SIDES {
             let theta = (k as f64 + 0.5) * std::f64::consts::TAU / DISC_SIDES as f64;
             let (ny, nx) = theta.sin_cos();
-            clip(poly, xi + radius * nx, yi + radius * ny, nx, ny, VACUUM, scratch);
+            clip(poly, (xi + radius * nx, yi + radius * ny), (nx, ny), VACUUM, (xi, yi), scratch);
         }
     }
     join_split_edges(poly);
@@ -339,7 +361,7 @@ pub fn fraction_behind(
         }
     };
     let whole = volume(&poly);
-    clip(&mut poly, pts.x[i], pts.y[i], ex, ey, VACUUM, &mut scratch);
+    clip(&mut poly, (pts.x[i], pts.y[i]), (ex, ey), VACUUM, (pts.x[i], pts.y[i]), &mut scratch);
     let behind = volume(&poly);
     if whole > 0.0 {
         (behind / whole).clamp(0.0, 1.0)

@@ -134,6 +134,9 @@ pub struct CellGrid {
     dims: [usize; 2],
     start: Vec<u32>,
     points: Vec<u32>,
+    /// The points' positions in the order of `points`, so that a search reads them
+    /// from consecutive memory.
+    at: Vec<[f64; 2]>,
     cell_of: Vec<u32>,
     /// Scratch for the median spacing.
     spacings: Vec<f64>,
@@ -181,9 +184,12 @@ impl CellGrid {
             self.start[c + 1] += self.start[c];
         }
         self.points.resize(n, 0);
+        self.at.resize(n, [0.0; 2]);
         let mut fill = self.start.clone();
         for (k, &c) in cell_of.iter().enumerate() {
-            self.points[fill[c as usize] as usize] = k as u32;
+            let slot = fill[c as usize] as usize;
+            self.points[slot] = k as u32;
+            self.at[slot] = [px[k], py[k]];
             fill[c as usize] += 1;
         }
         self.cell_of = cell_of;
@@ -228,10 +234,10 @@ impl CellGrid {
         self.size
     }
 
-    /// Calls `f` for every point in the grid cells `k` cells away (in the max norm) from
-    /// the one holding (x, y); false when that ring lies wholly outside the grid (every
-    /// point has been visited by rings 0..k).
-    pub fn for_each_in_ring(&self, x: f64, y: f64, k: usize, mut f: impl FnMut(u32)) -> bool {
+    /// Calls `f` with the index and position of every point in the grid cells `k` cells
+    /// away (in the max norm) from the one holding (x, y); false when that ring lies
+    /// wholly outside the grid (every point has been visited by rings 0..k).
+    pub fn for_each_in_ring(&self, x: f64, y: f64, k: usize, mut f: impl FnMut(u32, [f64; 2])) -> bool {
         let [cx, cy] = self.coords(x, y);
         let (nx, ny) = (self.dims[0] as i64, self.dims[1] as i64);
         let (cx, cy, k) = (cx as i64, cy as i64, k as i64);
@@ -245,8 +251,8 @@ impl CellGrid {
             }
             let base = gy as usize * self.dims[0];
             let (a, b) = (self.start[base + x0 as usize] as usize, self.start[base + x1 as usize + 1] as usize);
-            for &p in &self.points[a..b] {
-                f(p);
+            for (&p, &at) in self.points[a..b].iter().zip(&self.at[a..b]) {
+                f(p, at);
             }
         };
         if k == 0 {
@@ -262,8 +268,9 @@ impl CellGrid {
         true
     }
 
-    /// Calls `f` for every point in the cells that overlap the disc of radius `r`.
-    fn for_each_near(&self, x: f64, y: f64, r: f64, mut f: impl FnMut(u32)) {
+    /// Calls `f` with the index and position of every point in the cells that overlap
+    /// the disc of radius `r`.
+    fn for_each_near(&self, x: f64, y: f64, r: f64, mut f: impl FnMut(u32, [f64; 2])) {
         let k = (r / self.size).ceil() as usize;
         let [cx, cy] = self.coords(x, y);
         let (x0, x1) = (cx.saturating_sub(k), (cx + k).min(self.dims[0] - 1));
@@ -271,8 +278,8 @@ impl CellGrid {
         for gy in y0..=y1 {
             let row = gy * self.dims[0];
             let (a, b) = (self.start[row + x0] as usize, self.start[row + x1 + 1] as usize);
-            for &p in &self.points[a..b] {
-                f(p);
+            for (&p, &at) in self.points[a..b].iter().zip(&self.at[a..b]) {
+                f(p, at);
             }
         }
     }
@@ -293,9 +300,9 @@ pub fn select(grid: &mut CellGrid, px: &[f64], py: &[f64], h: &[f64], rule: &Sel
                 let (xi, yi) = (px[i], py[i]);
                 let gather = |cand: &mut Vec<(f64, u32)>, r: f64| {
                     cand.clear();
-                    grid.for_each_near(xi, yi, r, |j| {
+                    grid.for_each_near(xi, yi, r, |j, [xj, yj]| {
                         if j as usize != i {
-                            let d2 = (px[j as usize] - xi).powi(2) + (py[j as usize] - yi).powi(2);
+                            let d2 = (xj - xi).powi(2) + (yj - yi).powi(2);
                             if d2 <= r * r {
                                 cand.push((d2, j));
                             }

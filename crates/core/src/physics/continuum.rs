@@ -485,7 +485,9 @@ pub fn rates(cells: &Cells, pts: &Points, set: &Settings, out: &mut Rates) {
                 // residual stress in equilibrium lost 57 % of its S:S in 200 steps (42 %
                 // with the reconstruction), and spinning, its rim tore.
                 let (mut sl, mut sr) = (si, sj);
-                if set.second_order {
+                // Between two fluids (no deviator on either side) there is nothing to
+                // reconstruct: the limiter of a zero jump gives zero.
+                if set.second_order && (si != [0.0; 3] || sj != [0.0; 3]) {
                     for k in 0..3 {
                         let (gx, gy) = (6 + 2 * k, 7 + 2 * k);
                         let (a, b) = half(g[gx][i] * dx + g[gy][i] * dy, g[gx][j] * dx + g[gy][j] * dy, sj[k] - si[k]);
