@@ -700,4 +700,89 @@ mod tests {
         let g = own_velocity_gradient(&list, &pts, 0);
         assert!(g.iter().all(|c| c.abs() <= bound), "gradient {g:?}, bound {bound:.3e} /s");
     }
+
+    /// A copper particle at rest with no stress, its cell a lone particle's 16-gon (area
+    /// h²), its velocity gradient `∇w = (D/2) I` read from neighbours elsewhere. Its
+    /// vacuum faces move with that field, and their release through the closed polygon
+    /// is exactly `Σ_f l_f (∇w · (x_f − x_i))·n_f = D h²` (the divergence theorem; the
+    /// midpoint rule is exact for a linear field). Filling its cell (m = ρ V), the
+    /// particle's volume follows that rate in both directions, and so it does at twice
+    /// [`FLYING_ALONE`]. Flying almost alone (m/ρ = V/280, the gallery's spray particle)
+    /// it expands at the same rate, but the converging field may not compress it.
+    #[test]
+    fn a_solid_flying_almost_alone_is_expanded_but_not_compressed_by_its_vacuum_faces() {
+        use crate::cells::CutPoints;
+        use crate::neighbours::CellGrid;
+        let (h, rho) = (1e-3, 8930.0);
+        let rule = SelectionRule { search_factor: 3.0, stencil_factor: 2.05, min_neighbours: 9 };
+        let mut list = select_brute_force(&[0.0], &[0.0], &[h], &rule);
+        let mut cells = Cells::default();
+        let pts_at = CutPoints { x: &[0.0], y: &[0.0], solid: 1 };
+        cells.build(&mut CellGrid::default(), &mut list, pts_at, &[h], None, false);
+        let area = cells.volume[0];
+        assert!((area - h * h).abs() < 1e-12 * h * h && cells.faces_of(0).iter().all(|f| f.neighbour == VACUUM));
+        let volume_rate = |divergence: f64, own_fraction: f64| {
+            let one = |v: f64| vec![v];
+            let mut pts = Points {
+                n_real: 1,
+                x: one(0.0),
+                y: one(0.0),
+                vx: one(0.0),
+                vy: one(0.0),
+                p: one(0.0),
+                rho: one(rho),
+                c: one(3940.0),
+                shock_slope: one(1.489),
+                sxx: one(0.0),
+                syy: one(0.0),
+                sxy: one(0.0),
+                cs: one(2311.0),
+                va: one(0.0),
+                body: vec![0],
+                gas: vec![false],
+                heat: one(0.0),
+                contact_normal: [one(0.0), one(0.0)],
+                ..Points::default()
+            };
+            pts.grad = std::array::from_fn(|_| one(0.0));
+            (pts.grad[2], pts.grad[5]) = (one(0.5 * divergence), one(0.5 * divergence));
+            let set = Settings {
+                axisymmetric: false,
+                viscosity: Viscosity { linear: 1.0, quadratic: 1.0 },
+                second_order: true,
+                min_pressure: &[f64::NEG_INFINITY],
+                mass: &[rho * area * own_fraction],
+                shear: &[47.7e9],
+                sqq: &[0.0],
+                bphi: &[0.0],
+                surface: Default::default(),
+                exterior: &Default::default(),
+            };
+            let mut out = Rates::default();
+            rates(&cells, &pts, &set, &mut out);
+            out.dvolume[0]
+        };
+        let d = 1e4;
+        let exact = d * area;
+        for own_fraction in [1.0, 1.0 / 280.0] {
+            let opening = volume_rate(d, own_fraction);
+            assert!(
+                (opening - exact).abs() < 1e-9 * exact,
+                "expanding at m/ρ = {own_fraction} V: {opening} against {exact} m²/s"
+            );
+        }
+        for own_fraction in [1.0, 2.0 * FLYING_ALONE] {
+            let closing = volume_rate(-d, own_fraction);
+            assert!(
+                (closing + exact).abs() < 1e-9 * exact,
+                "closing at m/ρ = {own_fraction} V: {closing} against {} m²/s",
+                -exact
+            );
+        }
+        assert_eq!(
+            volume_rate(-d, 1.0 / 280.0),
+            0.0,
+            "a particle flying almost alone was compressed by its vacuum faces"
+        );
+    }
 }
