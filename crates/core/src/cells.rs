@@ -138,7 +138,7 @@ fn clip(
     }
     if out.len() > MAX_VERTICES {
         // Too many vertices to keep: the polygon stays as it was.
-        return Some(reach2(poly, cx, cy) / 4.0);
+        return Some(farthest2(poly, cx, cy));
     }
     std::mem::swap(poly, out);
     Some(far)
@@ -162,10 +162,14 @@ fn start_box(xi: f64, yi: f64, h: f64, poly: &mut Vec<Vertex>) {
     }
 }
 
-/// Four times the squared distance from (xi, yi) to the farthest corner of `poly`:
-/// points farther than that cannot cut it.
+/// The squared distance from (xi, yi) to the farthest corner of `poly`.
+fn farthest2(poly: &[Vertex], xi: f64, yi: f64) -> f64 {
+    poly.iter().map(|v| (v.x - xi).powi(2) + (v.y - yi).powi(2)).fold(0.0, f64::max)
+}
+
+/// Four times [`farthest2`]: points farther than that cannot cut the polygon.
 fn reach2(poly: &[Vertex], xi: f64, yi: f64) -> f64 {
-    4.0 * poly.iter().map(|v| (v.x - xi).powi(2) + (v.y - yi).powi(2)).fold(0.0, f64::max)
+    4.0 * farthest2(poly, xi, yi)
 }
 
 /// The Voronoi cell of point `i` (spacing `h`) among all points, cut from its box, each
