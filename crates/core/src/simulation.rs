@@ -131,6 +131,10 @@ pub struct Numerics {
     /// The particles are put in Morton order ([`crate::order`]) every this many steps
     /// (0: never), so that neighbours stay near in memory as they move.
     pub reorder_every: u64,
+    /// A solid surface particle's vacuum point is moved until its cell holds its own
+    /// volume ([`crate::surface`]); the cells are then cut again (off: the mirror of
+    /// the row beneath alone).
+    pub match_surface_volumes: bool,
 }
 
 /// See [`Numerics::gas_energy_floor`].
@@ -161,6 +165,7 @@ impl Default for Numerics {
             cloud: CloudRules::default(),
             gas_energy_floor: FloorRule::Stop,
             reorder_every: 20,
+            match_surface_volumes: false,
         }
     }
 }
@@ -698,8 +703,17 @@ impl Simulation {
         // The Voronoi neighbours of the current positions, so that the cells agree on
         // every shared face at every stage (the points move within a step).
         let pts = CutPoints { x: &w.cut_x, y: &w.cut_y, solid: w.points.len() };
-        let lattice = self.shared_grid.then_some(self.cut_grid_size);
-        w.cells.build(&mut w.cut_grid, &mut w.list, pts, &p.h, lattice, self.geometry.is_axisymmetric());
+        let (lattice, rz) = (self.shared_grid.then_some(self.cut_grid_size), self.geometry.is_axisymmetric());
+        w.cells.build(&mut w.cut_grid, &mut w.list, pts, &p.h, lattice, rz);
+        let gas = &w.gas;
+        let own = |i: usize| (!gas[i]).then(|| p.mass[i] / p.rho[i]);
+        if self.numerics.match_surface_volumes && w.vacuum.match_volumes(&w.cells, own) {
+            w.cut_x.truncate(w.points.len());
+            w.cut_y.truncate(w.points.len());
+            w.vacuum.append_positions(&p.x, &p.y, &w.points.images, &mut w.cut_x, &mut w.cut_y);
+            let pts = CutPoints { x: &w.cut_x, y: &w.cut_y, solid: w.points.len() };
+            w.cells.build(&mut w.cut_grid, &mut w.list, pts, &p.h, lattice, rz);
+        }
         lap(&mut self.times.cells, start);
     }
 

@@ -12,8 +12,24 @@
 //!
 //! The points carry no state: faces towards them are vacuum faces (zero pressure). They
 //! are found once per step, at the step's start, and move with their particles within it.
+//!
+//! A solid's density follows its own volume `m/ρ` (its faces' volume rate), not its
+//! cell; inside a body the cells tile it and the two agree, but at a surface the cell's
+//! outer side is set by the mirror rule alone, and nothing ties it to the matter. Where
+//! asked ([`crate::simulation::Numerics::match_surface_volumes`]), a solid surface
+//! particle whose cell is smaller than its own volume has its point moved out along
+//! its normal until the cell holds it: one Newton step per stage on the cell's volume
+//! `V(g)`, whose rate is half the area of its vacuum faces (`dV/dg = A_vac/2`: the face
+//! moves half as far as the point), `g' = g + 2 (m/ρ − V)/A_vac`, at most twice `g`.
+//! A cell smaller than its matter is what lets a surface particle sink among its
+//! neighbours: its faces cannot carry the weight of what it holds, and the mirror rule
+//! draws the cell's top down with it. Only outwards, and only where the own volume is
+//! within twice the cell's: a surface cell larger than its matter is a surface being
+//! released (a crater's floor, debris); matching those too (pulling their points in)
+//! made the 55 km impact's axis column ten times as energetic (docs/verification.md).
 
 use crate::boundary::Image;
+use crate::cells::{Cells, VACUUM};
 use crate::neighbours::NeighbourList;
 use rayon::prelude::*;
 
@@ -29,6 +45,9 @@ const INWARD: f64 = 0.6;
 const NEAR: f64 = 1.5;
 /// Widest angular gap between neighbours, in radians, of a particle inside the body.
 const GAP: f64 = 2.0 * std::f64::consts::FRAC_PI_3;
+/// Largest factor by which a solid's own volume may exceed its surface cell's for the
+/// cell to be matched to it, and by which one Newton step may move its point out.
+const MATCHED: f64 = 2.0;
 
 /// The widest angle between consecutive neighbours of particle i, seen from it.
 fn widest_gap(list: &NeighbourList, px: &[f64], py: &[f64], i: usize) -> f64 {
@@ -82,6 +101,35 @@ impl VacuumPoints {
                 self.dy.push(dy);
             }
         }
+    }
+
+    /// Moves out the point of each surface particle whose own volume (`own(i)`, m³ in
+    /// RZ, m² planar: a solid's) exceeds its cell in `cells`, by one Newton step along
+    /// its normal towards a cell of that volume (see the module's notes). Returns
+    /// whether any moved.
+    pub fn match_volumes(&mut self, cells: &Cells, own: impl Fn(usize) -> Option<f64>) -> bool {
+        let mut moved = false;
+        for k in 0..self.len() {
+            let i = self.owner[k] as usize;
+            let Some(v) = own(i) else { continue };
+            if !(v > cells.volume[i] && v <= MATCHED * cells.volume[i]) {
+                continue;
+            }
+            let vacuum: f64 = cells.faces_of(i).iter().filter(|f| f.neighbour == VACUUM).map(|f| f.area).sum();
+            if !(vacuum > 0.0) {
+                continue;
+            }
+            let g = self.dx[k].hypot(self.dy[k]);
+            let to = (g + 2.0 * (v - cells.volume[i]) / vacuum).min(MATCHED * g);
+            if to > g {
+                moved = true;
+                let f = to / g;
+                self.dx[k] *= f;
+                self.dy[k] *= f;
+                self.offset[i] = (self.dx[k], self.dy[k]);
+            }
+        }
+        moved
     }
 
     /// Appends the points' positions, with their particles at `(x, y)`, to `(ox, oy)`;
@@ -176,5 +224,46 @@ mod tests {
             let k = v.owner.iter().position(|&o| o as usize == i).expect("top row on the surface");
             assert!(v.dx[k].abs() < 1e-12 && (v.dy[k] - 1.0).abs() < 1e-12, "offset {} {}", v.dx[k], v.dy[k]);
         }
+    }
+
+    #[test]
+    fn a_surface_cell_smaller_than_its_matter_is_matched_to_it() {
+        // The same block, its top row holding 1.2 times the volume its mirrored cells
+        // give (they are 1 × 1), but for one particle holding 0.8: one Newton step
+        // moves the points of the others to 1.4 above the row, which puts their cells'
+        // tops at 0.7 and their areas at 1.2 (exact: a rectangle's area is linear in
+        // the point's distance); the one whose cell is larger than its matter keeps
+        // its point and its cell, and so do the rows beneath. (The corners' cells, cut
+        // by their diagonal points, and the cells beside the unmoved point, whose
+        // corners it cuts, are not rectangles.)
+        let (x, y): (Vec<f64>, Vec<f64>) = (0..60).map(|k| ((k % 10) as f64, (k / 10) as f64)).unzip();
+        let h = vec![1.0; x.len()];
+        let mut list = select_brute_force(&x, &y, &h, &RULE);
+        let mut v = VacuumPoints::default();
+        v.find(&list, &x, &y);
+        let cut = |v: &VacuumPoints, list: &mut NeighbourList| {
+            let (mut cx, mut cy) = (x.clone(), y.clone());
+            v.append_positions(&x, &y, &[], &mut cx, &mut cy);
+            let mut cells = Cells::default();
+            let pts = crate::cells::CutPoints { x: &cx, y: &cy, solid: x.len() };
+            cells.build(&mut crate::neighbours::CellGrid::default(), list, pts, &h, None, false);
+            cells
+        };
+        let before = cut(&v, &mut list);
+        let own = |i: usize| {
+            Some(match i {
+                55 => 0.8,
+                51..=58 => 1.2,
+                _ => before.volume[i],
+            })
+        };
+        assert!(v.match_volumes(&before, own));
+        let after = cut(&v, &mut list);
+        for i in (0..50).filter(|i| (2..8).contains(&(i % 10))).chain([52, 53, 55, 57]) {
+            let want = if i == 55 || i < 50 { before.volume[i] } else { 1.2 };
+            assert!((after.volume[i] - want).abs() < 1e-12, "cell {i}: {} against {want}", after.volume[i]);
+        }
+        let point = |i: u32| v.dy[v.owner.iter().position(|&o| o == i).expect("on the surface")];
+        assert!((point(53) - 1.4).abs() < 1e-12 && point(55) == 1.0, "points at {} and {}", point(53), point(55));
     }
 }
