@@ -386,16 +386,18 @@ fn an_ocean_over_a_granite_crust_stays_at_rest() {
 /// Named to sort early: the suite starts its tests in name order, and this one, among
 /// the longest, started last and ran alone.
 #[test]
-fn an_undisturbed_earth_stays_at_rest_for_a_quarter_of_an_hour() {
+fn an_undisturbed_earth_stays_at_rest_for_an_hour_and_a_half() {
     // `scenarios/examples/earth_at_rest.toml` (PREM on the Murnaghan EOS, 64 rings of
-    // 100 km, monopole self-gravity) for 900 s, about one crossing of the radius at the
-    // sound speed. The bounds: speeds below 1 % of the local sound speed and the
-    // central density within 0.5 %. (Measured at most 0.28 % and 0.03 % over 1800 s; the
-    // issue's 3 hours are `hefp verify`'s, where the surface holds for 75 minutes only,
-    // docs/verification.md.) The energy, with the gravitational, is conserved to 1e-7 of
-    // its magnitude.
+    // 100 km, monopole self-gravity, surface cells matched to their particles' own
+    // volumes) for 5 400 s, about 5 crossings of the radius at the sound speed and past
+    // the 75 minutes after which, with the mirror rule's cells alone, the surface sinks
+    // (2.5 % of the sound speed at 5 400 s, 0.7 of it by 3 hours). The bounds:
+    // speeds below 1 % of the local sound speed and the central density within 0.5 %.
+    // (Measured at most 0.37 % and 0.022 % over the 3 hours, which are
+    // `hefp verify`'s; docs/verification.md.) The energy, with the gravitational, is
+    // conserved to 1e-7 of its magnitude.
     let text = include_str!("../../../scenarios/examples/earth_at_rest.toml");
-    let r = verification::earth_at_rest(text, "earth_at_rest.toml", 900.0, 300.0).expect("runs");
+    let r = verification::earth_at_rest(text, "earth_at_rest.toml", 5400.0, 1800.0).expect("runs");
     for &(t, all, _, central) in &r.samples {
         assert!(all < 0.01, "t = {t} s: speed {all} of the sound speed");
         assert!(central.abs() < 0.005, "t = {t} s: central density changed by {central}");
