@@ -540,8 +540,9 @@ fn sort(p: &mut Particles) {
     p.permute(&order);
 }
 
-const LIMITS: [Limit; 8] = [
+const LIMITS: [Limit; 9] = [
     Limit::Courant,
+    Limit::Viscosity,
     Limit::Volume,
     Limit::Energy,
     Limit::Side,

@@ -881,6 +881,7 @@ impl Simulation {
         let start = Instant::now();
         let ctl = Controls {
             cfl: self.numerics.cfl,
+            viscosity_linear: self.numerics.viscosity_linear,
             max_volume_change: self.numerics.max_volume_change,
             growth: self.numerics.dt_growth,
         };

@@ -2,6 +2,12 @@
 //!
 //! - Courant: `Δt ≤ C h_i / (c_i + w_i)`, with `w_i` the fastest approach of any of the
 //!   particle's pairs (the signal speed of the pair viscosity);
+//! - viscosity: `Δt ≤ h_i / (c_L c_i)` where the pair viscosity's linear coefficient
+//!   `c_L` exceeds `1/C`: the viscosity's share of a face's state is a diffusion of the
+//!   velocity with `ν = c_L c h/2` ([`crate::physics::pair_flux`]), which an explicit
+//!   step keeps stable only for `ν Δt/h² ≤ ½` (a polytrope at `c_L = 5`, `C = 0.3`
+//!   reached 15 % of its sound speed within one crossing; at `C = 0.2` it stays below
+//!   0.5 %);
 //! - volume: `Δt ≤ f_V / |div_i|`, no particle changes its volume by more than `f_V`
 //!   in a step;
 //! - energy: `Δt ≤ ½ (e_i − e_floor) / (−de_i/dt)` where the internal energy of a gas
@@ -46,6 +52,7 @@ use serde::{Deserialize, Serialize};
 #[serde(rename_all = "lowercase")]
 pub enum Limit {
     Courant,
+    Viscosity,
     Volume,
     Energy,
     Side,
@@ -64,6 +71,7 @@ impl Limit {
     pub fn name(self) -> &'static str {
         match self {
             Limit::Courant => "courant",
+            Limit::Viscosity => "viscosity",
             Limit::Volume => "volume",
             Limit::Energy => "energy",
             Limit::Side => "side",
@@ -131,6 +139,8 @@ pub fn drive_limit(
 
 pub struct Controls {
     pub cfl: f64,
+    /// The pair viscosity's linear coefficient `c_L`.
+    pub viscosity_linear: f64,
     pub max_volume_change: f64,
     pub growth: f64,
 }
@@ -187,10 +197,11 @@ pub fn choose(
         .filter(|&i| !halo[i])
         .map(|i| {
             let courant = (courant_limit(ctl.cfl, h[i], c[i], rates.approach[i]), Limit::Courant, i);
+            let viscosity = (h[i] / (ctl.viscosity_linear * c[i]), Limit::Viscosity, i);
             let volume = (ctl.max_volume_change / rates.div[i].abs(), Limit::Volume, i);
             let energy =
                 (if gas[i] && rates.de[i] < 0.0 { 0.5 * e[i] / -rates.de[i] } else { f64::INFINITY }, Limit::Energy, i);
-            [volume, energy].into_iter().fold(courant, |a, b| if b.0 < a.0 { b } else { a })
+            [viscosity, volume, energy].into_iter().fold(courant, |a, b| if b.0 < a.0 { b } else { a })
         })
         .reduce(
             || (f64::INFINITY, Limit::Courant, usize::MAX),
@@ -256,7 +267,7 @@ mod tests {
     fn the_drive_limit_anticipates_the_courant_and_volume_limits_of_its_piston() {
         // Two exposed particles (one in the halo, left out) and one sheltered; the
         // piston's speed rises as t (m/s per s).
-        let ctl = Controls { cfl: 0.3, max_volume_change: 0.1, growth: 1.1 };
+        let ctl = Controls { cfl: 0.3, viscosity_linear: 1.0, max_volume_change: 0.1, growth: 1.1 };
         let (h, c) = ([1e-3, 1e-3, 1e-3], [100.0, 100.0, 100.0]);
         let exposed = [1.0, 1.0, f64::INFINITY];
         let halo = [false, true, false];
@@ -282,7 +293,7 @@ mod tests {
         let mut r = Rates::default();
         r.resize(3);
         r.div = vec![0.0, 0.0, -100.0];
-        let ctl = Controls { cfl: 0.5, max_volume_change: 0.1, growth: 1.1 };
+        let ctl = Controls { cfl: 0.5, viscosity_linear: 1.0, max_volume_change: 0.1, growth: 1.1 };
         let e = [1.0; 3];
         let halo = [false; 3];
         let choose = |h: &[f64], c: &[f64], e: &[f64], gas: &[bool], r: &Rates, ctl: &Controls, side, prev, until| {
@@ -311,5 +322,14 @@ mod tests {
             0.2,
         );
         assert_eq!((ch.limit, ch.dt), (Limit::Output, 0.2));
+        // A pair viscosity stronger than 1/C: its diffusion's limit h/(c_L c) binds
+        // (0.2 against the Courant limit's 0.5); at c_L = 1/C it does not.
+        let at_rest = Rates { div: vec![0.0], approach: vec![0.0], de: vec![0.0], ..Default::default() };
+        let strong = Controls { viscosity_linear: 5.0, ..ctl };
+        let ch = choose(&[1.0], &[1.0], &[1.0], &[true], &at_rest, &strong, None, None, 10.0);
+        assert_eq!((ch.limit, ch.particle, ch.dt), (Limit::Viscosity, Some(0), 0.2));
+        let just = Controls { viscosity_linear: 2.0, ..ctl };
+        let ch = choose(&[1.0], &[1.0], &[1.0], &[true], &at_rest, &just, None, None, 10.0);
+        assert_eq!((ch.limit, ch.dt), (Limit::Courant, 0.5));
     }
 }
