@@ -1775,6 +1775,11 @@ end_time = {end}
 min = [0.0, -1e8]
 max = [1e8, 1e8]
 xmin = "axis"
+# The surface layer, where the density falls to zero, rings at its own small sound
+# speed; a stronger pair viscosity damps it (0.9 % of c_c over 10 crossings at 20
+# across, 0.5 % at 40; 21 % and 26 % at the default c_L = 1; docs/verification.md).
+[numerics]
+viscosity_linear = 5.0
 [[material]]
 name = "gas"
 eos = {{ type = "ideal_gas", gamma = 2.0 }}

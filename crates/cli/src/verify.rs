@@ -780,7 +780,7 @@ fn column(md: &mut String, scale: usize) -> Result<()> {
         }
     }
     writeln!(md, "\nTarget: {}\n", pass(ok))?;
-    writeln!(md, "## Self-gravitating polytrope of index 1 at rest (γ = 2 gas, R = 6400 km, ρ_c = 10⁴ kg/m³, monopole; 10 sound-crossing times of R/c_c = 1085 s)\n\nLaid with the exact profile on a rings lattice (`type = \"rings\"`, as the Earth). Speeds over the central sound speed, sampled every crossing time. Target (the planetary issue): every speed below 1 % of the sound speed.\n\n| particles across R | particles | largest speed / c_c | within 0.9 R | central density, largest change | energy drift over −W₀ |\n|---:|---:|---:|---:|---:|---:|")?;
+    writeln!(md, "## Self-gravitating polytrope of index 1 at rest (γ = 2 gas, R = 6400 km, ρ_c = 10⁴ kg/m³, monopole; 10 sound-crossing times of R/c_c = 1085 s)\n\nLaid with the exact profile on a rings lattice (`type = \"rings\"`, as the Earth), `viscosity_linear = 5`. Speeds over the central sound speed, sampled every crossing time. Target (the planetary issue): every speed below 1 % of the sound speed.\n\n| particles across R | particles | largest speed / c_c | within 0.9 R | central density, largest change | energy drift over −W₀ |\n|---:|---:|---:|---:|---:|---:|")?;
     let mut ok = true;
     for across in [20, 40 / scale] {
         match verification::polytrope(across, 0, 10.0) {

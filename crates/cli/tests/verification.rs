@@ -349,6 +349,18 @@ state = { density = 2630.0, pressure = 0.0, hydrostatic = true }
 }
 
 #[test]
+fn a_self_gravitating_polytrope_stays_at_rest_for_ten_crossings() {
+    // The planetary issue's polytrope (index 1, γ = 2 gas, laid with the exact profile
+    // on 40 rings, monopole self-gravity, `viscosity_linear = 5`): speeds below 1 % of
+    // the central sound speed at every crossing time over 10 (measured at most 0.48 %;
+    // 0.90 % at 20 across, and 26 % at the default c_L = 1). The energy, with the
+    // gravitational, to 10⁻⁵ of |W₀| (measured 1.7 × 10⁻⁷).
+    let r = verification::polytrope(40, 0, 10.0).expect("runs");
+    assert!(r.max_speed < 0.01, "largest speed {} of the central sound speed", r.max_speed);
+    assert!(r.energy_drift.abs() < 1e-5, "energy drift {} of |W0|", r.energy_drift);
+}
+
+#[test]
 fn an_ocean_over_a_granite_crust_stays_at_rest() {
     // `scenarios/examples/ocean_over_crust.toml` as shipped (RZ, 4 km of sea water over
     // 16 km of granite at a 500 m spacing, each laid hydrostatically, the crust's top
