@@ -699,20 +699,22 @@ impl Simulation {
         w.points.update_positions(p);
         w.cut_x.clone_from(&w.points.x);
         w.cut_y.clone_from(&w.points.y);
-        w.vacuum.append_positions(&p.x, &p.y, &w.points.images, &mut w.cut_x, &mut w.cut_y);
         // The Voronoi neighbours of the current positions, so that the cells agree on
         // every shared face at every stage (the points move within a step).
-        let pts = CutPoints { x: &w.cut_x, y: &w.cut_y, solid: w.points.len() };
         let (lattice, rz) = (self.shared_grid.then_some(self.cut_grid_size), self.geometry.is_axisymmetric());
-        w.cells.build(&mut w.cut_grid, &mut w.list, pts, &p.h, lattice, rz);
+        let cut = |w: &mut Workspace| {
+            let solid = w.points.len();
+            w.cut_x.truncate(solid);
+            w.cut_y.truncate(solid);
+            w.vacuum.append_positions(&p.x, &p.y, &w.points.images, &mut w.cut_x, &mut w.cut_y);
+            let pts = CutPoints { x: &w.cut_x, y: &w.cut_y, solid };
+            w.cells.build(&mut w.cut_grid, &mut w.list, pts, &p.h, lattice, rz);
+        };
+        cut(w);
         let gas = &w.gas;
         let own = |i: usize| (!gas[i]).then(|| p.mass[i] / p.rho[i]);
         if self.numerics.match_surface_volumes && w.vacuum.match_volumes(&w.cells, own) {
-            w.cut_x.truncate(w.points.len());
-            w.cut_y.truncate(w.points.len());
-            w.vacuum.append_positions(&p.x, &p.y, &w.points.images, &mut w.cut_x, &mut w.cut_y);
-            let pts = CutPoints { x: &w.cut_x, y: &w.cut_y, solid: w.points.len() };
-            w.cells.build(&mut w.cut_grid, &mut w.list, pts, &p.h, lattice, rz);
+            cut(w);
         }
         lap(&mut self.times.cells, start);
     }
