@@ -403,9 +403,9 @@ fn an_undisturbed_earth_stays_at_rest_for_an_hour_and_a_half() {
     // 100 km, monopole self-gravity, surface cells matched to their particles' own
     // volumes) for 5 400 s, about 5 crossings of the radius at the sound speed and past
     // the 75 minutes after which, with the mirror rule's cells alone, the surface sinks
-    // (2.5 % of the sound speed at 5 400 s, 0.7 of it by 3 hours). The bounds:
+    // (2.8 % of the sound speed at 5 400 s, 0.7 of it by 3 hours). The bounds:
     // speeds below 1 % of the local sound speed and the central density within 0.5 %.
-    // (Measured at most 0.37 % and 0.022 % over the 3 hours, which are
+    // (Measured at most 0.56 % and 0.022 % over the 3 hours, which are
     // `hefp verify`'s; docs/verification.md.) The energy, with the gravitational, is
     // conserved to 1e-7 of its magnitude.
     let text = include_str!("../../../scenarios/examples/earth_at_rest.toml");
