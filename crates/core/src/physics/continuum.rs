@@ -214,8 +214,8 @@ struct ContactFace {
 /// tension opens); it acts on the face's own area vector, so that a uniform pressure
 /// still exerts no force; no shear. Energy flows with the common face velocity
 /// `u* n_c + v_t n_t`, the same from both sides: `v_t` the mean tangential velocity, or
-/// where the face's force speeds the sliding up, the one that shares the heat it takes
-/// in proportion to the heat each side holds.
+/// where the face's force speeds the sliding up, that of the side holding less heat,
+/// so that the side holding more pays for the kinetic energy the force makes.
 fn contact(pts: &Points, i: usize, j: usize, f: &Face, q: Viscosity) -> ContactFace {
     // The flatter side's normal where one is clearly flatter (a corner sliding on a
     // flat surface follows the surface), else the mean of both.
@@ -257,13 +257,20 @@ fn contact(pts: &Points, i: usize, j: usize, f: &Face, q: Viscosity) -> ContactF
     // The force on the tilted face has a part along the interface, `f_t`, whose power
     // on the sliding, `f_t (v_tj − v_ti)`, is the heat the common velocity's tangential
     // part shares out: at the mean velocity, half to each side. Where it is negative
-    // (the force speeds the sliding up) each side pays in proportion to the heat it
-    // holds above absolute zero: halves took the apex of a shaped charge's copper
-    // liner, the products sliding over it, to −5.6 × 10⁵ J/kg (−1 150 K) within 4 µs.
+    // (the force speeds the sliding up) the side holding more heat above absolute zero
+    // pays all of it: the common velocity is the other side's. Halves took the apex of
+    // a shaped charge's copper liner, the products sliding over it, to −5.6 × 10⁵ J/kg
+    // (−1 150 K) within 4 µs; shares in proportion to the heat each side holds still
+    // took it to 248 K by 6 µs with the explosive at the liner's spacing, where a
+    // product's particle holds only 15 times a copper one's heat.
     let (vti, vtj) = (pts.vx[i] * tx + pts.vy[i] * ty, pts.vx[j] * tx + pts.vy[j] * ty);
     let sliding_heat = -pstar * (f.nx * tx + f.ny * ty) * (vtj - vti);
     let (hi, hj) = (pts.heat[i], pts.heat[j]);
-    let vt = if sliding_heat < 0.0 && hi + hj > 0.0 { (hi * vtj + hj * vti) / (hi + hj) } else { 0.5 * (vti + vtj) };
+    let vt = match (sliding_heat < 0.0, hi.total_cmp(&hj)) {
+        (false, _) | (true, std::cmp::Ordering::Equal) => 0.5 * (vti + vtj),
+        (true, std::cmp::Ordering::Less) => vti,
+        (true, std::cmp::Ordering::Greater) => vtj,
+    };
     let common = ((ui + du) * nx + vt * tx, (ui + du) * ny + vt * ty);
     let force = (-pstar * f.nx, -pstar * f.ny);
     let dot = |a: (f64, f64), b: (f64, f64)| a.0 * b.0 + a.1 * b.1;
@@ -699,6 +706,69 @@ mod tests {
             .fold(0.0, f64::max);
         let g = own_velocity_gradient(&list, &pts, 0);
         assert!(g.iter().all(|c| c.abs() <= bound), "gradient {g:?}, bound {bound:.3e} /s");
+    }
+
+    /// A contact face tilted 25° from the bodies' interface, copper (cold, little heat)
+    /// below, detonation products (hot) above sliding past it at 200 m/s, under 14 GPa:
+    /// the face's force along the interface speeds the sliding up, and the kinetic
+    /// energy it makes (`−f_t (v_tj − v_ti) > 0`) is paid by the products alone. The
+    /// copper's work is the normal part's, the two sides' fluxes cancel (energy is
+    /// conserved) and the products' work holds the rest. Shares by the heat each side
+    /// holds (1 : 15) took a shaped charge's apex from 790 K to 250 K within 2 µs.
+    #[test]
+    fn the_hotter_side_pays_for_a_tilted_contact_face_speeding_the_sliding_up() {
+        let two = |a: f64, b: f64| vec![a, b];
+        let pts = Points {
+            n_real: 2,
+            x: two(0.0, 0.0),
+            y: two(0.0, 5e-4),
+            vx: two(-214.0, -14.0),
+            vy: two(-5.0, 3.0),
+            p: two(1.36e10, 1.35e10),
+            rho: two(9716.0, 2400.0),
+            c: two(5000.0, 6000.0),
+            shock_slope: two(1.489, 1.3),
+            sxx: two(0.0, 0.0),
+            syy: two(0.0, 0.0),
+            sxy: two(0.0, 0.0),
+            cs: two(2300.0, 0.0),
+            va: two(0.0, 0.0),
+            body: vec![0, 1],
+            gas: vec![false, true],
+            heat: two(1.39, 20.6),
+            // Both flat (2/π): the interface normal is their mean, +y.
+            contact_normal: [two(0.0, 0.0), two(0.64, -0.64)],
+            ..Points::default()
+        };
+        let (s, c) = 25f64.to_radians().sin_cos();
+        let face = |sign: f64, neighbour: u32| Face {
+            neighbour,
+            area: 1e-6,
+            nx: sign * s,
+            ny: sign * c,
+            mx: 0.0,
+            my: 2.5e-4,
+            len: 1e-3,
+        };
+        let q = Viscosity { linear: 1.0, quadratic: 1.0 };
+        let (copper, products) = (contact(&pts, 0, 1, &face(1.0, 1), q), contact(&pts, 1, 0, &face(-1.0, 0), q));
+        // The interface normal is the flatter side's, the products' (+y); along it the
+        // copper's face moves with `own`, its normal part.
+        let normal_work = copper.force.0 * copper.own.0 + copper.force.1 * copper.own.1;
+        assert!(
+            (copper.work - normal_work).abs() <= 1e-12 * normal_work.abs(),
+            "copper's work {:.6e} against its normal part {normal_work:.6e}",
+            copper.work
+        );
+        assert!(
+            (copper.flux + products.flux).abs() <= 1e-12 * copper.flux.abs(),
+            "fluxes {:.6e} and {:.6e}",
+            copper.flux,
+            products.flux
+        );
+        let products_normal = products.force.0 * products.own.0 + products.force.1 * products.own.1;
+        let sliding = products.work - products_normal;
+        assert!(sliding < -1e-3 * products_normal.abs(), "the products' share {sliding:.3e}");
     }
 
     /// A copper particle at rest with no stress, its cell a lone particle's 16-gon (area
