@@ -752,8 +752,8 @@ mod tests {
         };
         let q = Viscosity { linear: 1.0, quadratic: 1.0 };
         let (copper, products) = (contact(&pts, 0, 1, &face(1.0, 1), q), contact(&pts, 1, 0, &face(-1.0, 0), q));
-        // The interface normal is the flatter side's, the products' (+y); along it the
-        // copper's face moves with `own`, its normal part.
+        // Along the interface normal (+y) the copper's face moves with `own`, its
+        // normal part; the rest of its work would be its share of the sliding.
         let normal_work = copper.force.0 * copper.own.0 + copper.force.1 * copper.own.1;
         assert!(
             (copper.work - normal_work).abs() <= 1e-12 * normal_work.abs(),
