@@ -213,9 +213,9 @@ struct ContactFace {
 /// stresses and velocities along `n_c` gives the pressure `p* ≥ 0` (a contact under
 /// tension opens); it acts on the face's own area vector, so that a uniform pressure
 /// still exerts no force; no shear. Energy flows with the common face velocity
-/// `u* n_c + v_t n_t`, the same from both sides: `v_t` the mean tangential velocity, or
-/// where the face's force speeds the sliding up, that of the side holding less heat,
-/// so that the side holding more pays for the kinetic energy the force makes.
+/// `u* n_c + v_t n_t`, the same from both sides: `v_t` the tangential velocity of the
+/// side holding less heat, so that the heat a tilted face's force makes or takes on the
+/// sliding goes to the side holding more, all of it.
 fn contact(pts: &Points, i: usize, j: usize, f: &Face, q: Viscosity) -> ContactFace {
     // The flatter side's normal where one is clearly flatter (a corner sliding on a
     // flat surface follows the surface), else the mean of both.
@@ -255,21 +255,20 @@ fn contact(pts: &Points, i: usize, j: usize, f: &Face, q: Viscosity) -> ContactF
     }
     let (tx, ty) = (-ny, nx);
     // The force on the tilted face has a part along the interface, `f_t`, whose power
-    // on the sliding, `f_t (v_tj − v_ti)`, is the heat the common velocity's tangential
-    // part shares out: at the mean velocity, half to each side. Where it is negative
-    // (the force speeds the sliding up) the side holding more heat above absolute zero
-    // pays all of it: the common velocity is the other side's. Halves took the apex of
-    // a shaped charge's copper liner, the products sliding over it, to −5.6 × 10⁵ J/kg
-    // (−1 150 K) within 4 µs; shares in proportion to the heat each side holds still
-    // took it to 248 K by 6 µs with the explosive at the liner's spacing, where a
-    // product's particle holds only 15 times a copper one's heat.
+    // on the sliding, `f_t (v_tj − v_ti)`, is heat made (the force brakes the sliding)
+    // or taken (it speeds it up) by a force free slip does not have; its sign changes as
+    // the faces between offset rows tilt back and forth. All of it goes to the side
+    // holding more heat above absolute zero: the common velocity is the other side's.
+    // Halves took a shaped charge's copper apex, the products sliding over it, to
+    // −1 150 K within 4 µs; shares by the heat each side holds, to 248 K by 6 µs. The
+    // hotter side paying for the faces that take heat while the braking ones' went half
+    // to each side made a one-way flow into the colder side: a fifth of the liner's
+    // heating by 12 µs, and a cylinder test's products drained to their floor.
     let (vti, vtj) = (pts.vx[i] * tx + pts.vy[i] * ty, pts.vx[j] * tx + pts.vy[j] * ty);
-    let sliding_heat = -pstar * (f.nx * tx + f.ny * ty) * (vtj - vti);
-    let (hi, hj) = (pts.heat[i], pts.heat[j]);
-    let vt = match (sliding_heat < 0.0, hi.total_cmp(&hj)) {
-        (false, _) | (true, std::cmp::Ordering::Equal) => 0.5 * (vti + vtj),
-        (true, std::cmp::Ordering::Less) => vti,
-        (true, std::cmp::Ordering::Greater) => vtj,
+    let vt = match pts.heat[i].total_cmp(&pts.heat[j]) {
+        std::cmp::Ordering::Equal => 0.5 * (vti + vtj),
+        std::cmp::Ordering::Less => vti,
+        std::cmp::Ordering::Greater => vtj,
     };
     let common = ((ui + du) * nx + vt * tx, (ui + du) * ny + vt * ty);
     let force = (-pstar * f.nx, -pstar * f.ny);
@@ -708,15 +707,17 @@ mod tests {
         assert!(g.iter().all(|c| c.abs() <= bound), "gradient {g:?}, bound {bound:.3e} /s");
     }
 
-    /// A contact face tilted 25° from the bodies' interface, copper (cold, little heat)
-    /// below, detonation products (hot) above sliding past it at 200 m/s, under 14 GPa:
-    /// the face's force along the interface speeds the sliding up, and the kinetic
-    /// energy it makes (`−f_t (v_tj − v_ti) > 0`) is paid by the products alone. The
-    /// copper's work is the normal part's, the two sides' fluxes cancel (energy is
-    /// conserved) and the products' work holds the rest. Shares by the heat each side
-    /// holds (1 : 15) took a shaped charge's apex from 790 K to 250 K within 2 µs.
+    /// A contact face tilted 25° from the bodies' interface, one way and then the other,
+    /// copper (cold, little heat) below, detonation products (hot) above sliding past it
+    /// at 200 m/s, under 14 GPa. Tilted one way the face's force along the interface
+    /// speeds the sliding up, and the kinetic energy it makes (`−f_t (v_tj − v_ti) > 0`)
+    /// is paid by the products alone; tilted the other way it brakes the sliding, and
+    /// its heat goes to the products alone. Either way the copper's work is the normal
+    /// part's, the two sides' fluxes cancel (energy is conserved) and the products' work
+    /// holds the rest. Shares by the heat each side holds (1 : 15) took a shaped charge's
+    /// apex from 790 K to 250 K within 2 µs.
     #[test]
-    fn the_hotter_side_pays_for_a_tilted_contact_face_speeding_the_sliding_up() {
+    fn the_hotter_side_takes_the_sliding_heat_of_a_tilted_contact_face() {
         let two = |a: f64, b: f64| vec![a, b];
         let pts = Points {
             n_real: 2,
@@ -740,35 +741,45 @@ mod tests {
             contact_normal: [two(0.0, 0.0), two(0.64, -0.64)],
             ..Points::default()
         };
-        let (s, c) = 25f64.to_radians().sin_cos();
-        let face = |sign: f64, neighbour: u32| Face {
-            neighbour,
-            area: 1e-6,
-            nx: sign * s,
-            ny: sign * c,
-            mx: 0.0,
-            my: 2.5e-4,
-            len: 1e-3,
-        };
         let q = Viscosity { linear: 1.0, quadratic: 1.0 };
-        let (copper, products) = (contact(&pts, 0, 1, &face(1.0, 1), q), contact(&pts, 1, 0, &face(-1.0, 0), q));
-        // Along the interface normal (+y) the copper's face moves with `own`, its
-        // normal part; the rest of its work would be its share of the sliding.
-        let normal_work = copper.force.0 * copper.own.0 + copper.force.1 * copper.own.1;
-        assert!(
-            (copper.work - normal_work).abs() <= 1e-12 * normal_work.abs(),
-            "copper's work {:.6e} against its normal part {normal_work:.6e}",
-            copper.work
-        );
-        assert!(
-            (copper.flux + products.flux).abs() <= 1e-12 * copper.flux.abs(),
-            "fluxes {:.6e} and {:.6e}",
-            copper.flux,
-            products.flux
-        );
-        let products_normal = products.force.0 * products.own.0 + products.force.1 * products.own.1;
-        let sliding = products.work - products_normal;
-        assert!(sliding < -1e-3 * products_normal.abs(), "the products' share {sliding:.3e}");
+        for tilt in [25f64, -25.0] {
+            let (s, c) = tilt.to_radians().sin_cos();
+            let face = |sign: f64, neighbour: u32| Face {
+                neighbour,
+                area: 1e-6,
+                nx: sign * s,
+                ny: sign * c,
+                mx: 0.0,
+                my: 2.5e-4,
+                len: 1e-3,
+            };
+            let (copper, products) = (contact(&pts, 0, 1, &face(1.0, 1), q), contact(&pts, 1, 0, &face(-1.0, 0), q));
+            // Along the interface normal (+y) the copper's face moves with `own`, its
+            // normal part; the rest of its work would be its share of the sliding.
+            let normal_work = copper.force.0 * copper.own.0 + copper.force.1 * copper.own.1;
+            assert!(
+                (copper.work - normal_work).abs() <= 1e-12 * normal_work.abs(),
+                "tilt {tilt}°: copper's work {:.6e} against its normal part {normal_work:.6e}",
+                copper.work
+            );
+            assert!(
+                (copper.flux + products.flux).abs() <= 1e-12 * copper.flux.abs(),
+                "tilt {tilt}°: fluxes {:.6e} and {:.6e}",
+                copper.flux,
+                products.flux
+            );
+            // The sliding heat `f_t (v_tj − v_ti)` on the products' side: negative where
+            // the force speeds the sliding up, positive where it brakes it.
+            let products_normal = products.force.0 * products.own.0 + products.force.1 * products.own.1;
+            let sliding = products.work - products_normal;
+            let heat = products.force.0 * (pts.vx[0] - pts.vx[1]);
+            assert!(
+                (heat > 1e-3 * products_normal.abs()) == (tilt < 0.0)
+                    && heat.abs() > 1e-3 * products_normal.abs()
+                    && (sliding - heat).abs() <= 1e-9 * heat.abs(),
+                "tilt {tilt}°: the products' share {sliding:.6e} against the face's sliding heat {heat:.6e}"
+            );
+        }
     }
 
     /// A copper particle at rest with no stress, its cell a lone particle's 16-gon (area
