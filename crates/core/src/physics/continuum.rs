@@ -768,15 +768,18 @@ mod tests {
                 copper.flux,
                 products.flux
             );
-            // The sliding heat `f_t (v_tj − v_ti)` on the products' side: negative where
-            // the force speeds the sliding up, positive where it brakes it.
+            // The face's whole sliding heat, `f_t (v_tj − v_ti)` with the interface along x:
+            // negative where the force speeds the sliding up (25°), positive where it
+            // brakes it (−25°). The products' work beyond its normal part is all of it.
             let products_normal = products.force.0 * products.own.0 + products.force.1 * products.own.1;
             let sliding = products.work - products_normal;
             let heat = products.force.0 * (pts.vx[0] - pts.vx[1]);
             assert!(
-                (heat > 1e-3 * products_normal.abs()) == (tilt < 0.0)
-                    && heat.abs() > 1e-3 * products_normal.abs()
-                    && (sliding - heat).abs() <= 1e-9 * heat.abs(),
+                heat.abs() > 1e-3 * products_normal.abs() && (heat > 0.0) == (tilt < 0.0),
+                "tilt {tilt}°: the face's sliding heat {heat:.6e}"
+            );
+            assert!(
+                (sliding - heat).abs() <= 1e-9 * heat.abs(),
                 "tilt {tilt}°: the products' share {sliding:.6e} against the face's sliding heat {heat:.6e}"
             );
         }
